@@ -412,6 +412,19 @@ class LaneIndex:
             z[unknown] = np.nan
         return LaneLookup(grade, sin, cos, kappa, z)
 
+    def kernel_arrays(self) -> tuple:
+        """The arrays behind :meth:`lookup`, for the compiled per-step loop
+        (:func:`plugin.fused.step_account`): (number of lanes, geometry factor,
+        shape length [m], lane base [m], flattened stations [m], ``lane_start``, the
+        (pieces, 7) table of θ, sin θ, cos θ, κ at the piece start [1/m], dκ/ds [1/m²],
+        start station [m], start elevation [m])."""
+        return (len(self.lane_ids), np.ascontiguousarray(self.geometry_factor, dtype=float),
+                np.ascontiguousarray(self.shape_length_m, dtype=float),
+                np.ascontiguousarray(self._lane_base, dtype=float),
+                np.ascontiguousarray(self._global_station, dtype=float),
+                np.ascontiguousarray(self.lane_start, dtype=np.int64),
+                np.ascontiguousarray(self._table, dtype=float))
+
     def _locate(self, c: np.ndarray, pos: np.ndarray):
         off = np.minimum(pos * self.geometry_factor[c], self.shape_length_m[c])
         np.maximum(off, 0.0, out=off)

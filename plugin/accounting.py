@@ -44,10 +44,22 @@ ENERGY_FIELDS = (
 )
 #: Per-slot counters (int).
 COUNT_FIELDS = ("steps", "slip_steps", "teleports")
+#: Per-slot state besides the accumulators (float, then int).
+STATE_FIELDS = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
+                "depleted_pos_m")
+INT_STATE_FIELDS = ("depleted_edge", "edge")
+#: Column order of :attr:`SlotTable.floats` and :attr:`SlotTable.ints`.
+FLOAT_COLUMNS = ENERGY_FIELDS + STATE_FIELDS
+INT_COLUMNS = COUNT_FIELDS + INT_STATE_FIELDS
 
 
 class SlotTable:
     """Accumulators for vehicles in stable slots.
+
+    Storage: one row per slot in two arrays, :attr:`floats` (columns
+    :data:`FLOAT_COLUMNS`) and :attr:`ints` (:data:`INT_COLUMNS`), so that a vehicle's
+    numbers share a few cache lines and a slot is opened or copied out in one operation.
+    Each column is also an attribute (a view: ``table.battery_j[slots] += ...``).
 
     Attributes
     ----------
@@ -67,45 +79,31 @@ class SlotTable:
         Edge code the vehicle is accounted on now (−1 before its first counted step).
     """
 
+    #: A freshly opened slot: accumulators and counters 0, state NaN / −1.
+    _FLOAT_FRESH = np.array([0.0] * len(ENERGY_FIELDS) + [np.nan] * len(STATE_FIELDS))
+    _INT_FRESH = np.array([0] * len(COUNT_FIELDS) + [-1] * len(INT_STATE_FIELDS),
+                          dtype=np.int64)
+
     def __init__(self, capacity: int = 256):
         self.capacity = 0
         self._free: list[int] = []
-        for name in ENERGY_FIELDS:
-            setattr(self, name, np.zeros(0))
-        for name in COUNT_FIELDS:
-            setattr(self, name, np.zeros(0, dtype=np.int64))
+        self.floats = np.zeros((0, len(FLOAT_COLUMNS)))
+        self.ints = np.zeros((0, len(INT_COLUMNS)), dtype=np.int64)
         self.active = np.zeros(0, dtype=bool)
-        self.charge_wh = np.zeros(0)
-        self.capacity_wh = np.zeros(0)
-        self.initial_charge_wh = np.zeros(0)
         self.depleted = np.zeros(0, dtype=bool)
-        self.depleted_time_s = np.zeros(0)
-        self.depleted_pos_m = np.zeros(0)
-        self.depleted_edge = np.zeros(0, dtype=np.int64)
-        self.edge = np.zeros(0, dtype=np.int64)
         self._grow(max(int(capacity), 1))
-
-    _FLOAT_EXTRA = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
-                    "depleted_pos_m")
-    _INT_EXTRA = ("depleted_edge", "edge")
 
     def _grow(self, new_capacity: int) -> None:
         old = self.capacity
         extra = new_capacity - old
-
-        def ext(a, fill):
-            return np.concatenate([a, np.full(extra, fill, dtype=a.dtype)])
-
-        for name in ENERGY_FIELDS:
-            setattr(self, name, ext(getattr(self, name), 0.0))
-        for name in COUNT_FIELDS:
-            setattr(self, name, ext(getattr(self, name), 0))
-        for name in self._FLOAT_EXTRA:
-            setattr(self, name, ext(getattr(self, name), np.nan))
-        for name in self._INT_EXTRA:
-            setattr(self, name, ext(getattr(self, name), -1))
-        self.active = ext(self.active, False)
-        self.depleted = ext(self.depleted, False)
+        self.floats = np.concatenate([self.floats, np.tile(self._FLOAT_FRESH, (extra, 1))])
+        self.ints = np.concatenate([self.ints, np.tile(self._INT_FRESH, (extra, 1))])
+        for k, name in enumerate(FLOAT_COLUMNS):
+            setattr(self, name, self.floats[:, k])
+        for k, name in enumerate(INT_COLUMNS):
+            setattr(self, name, self.ints[:, k])
+        self.active = np.concatenate([self.active, np.zeros(extra, dtype=bool)])
+        self.depleted = np.concatenate([self.depleted, np.zeros(extra, dtype=bool)])
         self._free.extend(range(new_capacity - 1, old - 1, -1))  # pop() takes the lowest
         self.capacity = new_capacity
 
@@ -126,20 +124,16 @@ class SlotTable:
         """
         while len(self._free) < n:
             self._grow(self.capacity * 2)
-        slots = np.array([self._free.pop() for _ in range(n)], dtype=np.int64)
-        for name in ENERGY_FIELDS:
-            getattr(self, name)[slots] = 0.0
-        for name in COUNT_FIELDS:
-            getattr(self, name)[slots] = 0
+        free = self._free
+        slots = np.array(free[len(free) - n:][::-1], dtype=np.int64)
+        del free[len(free) - n:]
+        self.floats[slots] = self._FLOAT_FRESH
+        self.ints[slots] = self._INT_FRESH
         self.active[slots] = True
+        self.depleted[slots] = False
         self.capacity_wh[slots] = capacity_wh
         self.initial_charge_wh[slots] = initial_charge_wh
         self.charge_wh[slots] = initial_charge_wh
-        self.depleted[slots] = False
-        self.depleted_time_s[slots] = np.nan
-        self.depleted_pos_m[slots] = np.nan
-        self.depleted_edge[slots] = -1
-        self.edge[slots] = -1
         return slots
 
     def close(self, slots) -> dict:
@@ -153,8 +147,11 @@ class SlotTable:
     def snapshot(self, slots) -> dict:
         """Copy of the totals of ``slots`` (the vehicles keep running)."""
         slots = np.asarray(slots, dtype=np.int64)
-        names = ENERGY_FIELDS + COUNT_FIELDS + self._FLOAT_EXTRA + ("depleted", "depleted_edge")
-        return {name: getattr(self, name)[slots].copy() for name in names}
+        f, i = self.floats[slots], self.ints[slots]
+        out = {name: f[:, k] for k, name in enumerate(FLOAT_COLUMNS)}
+        out.update({name: i[:, k] for k, name in enumerate(INT_COLUMNS) if name != "edge"})
+        out["depleted"] = self.depleted[slots]
+        return out
 
     def add_step(self, slots, step: StepResult, dt_s: float) -> None:
         """Add one step's energies of the vehicles in ``slots`` (distinct slots).

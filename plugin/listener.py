@@ -182,6 +182,7 @@ class EnergyBook:
         self.depletions: list[dict] = []
         self.steps = 0
         self.time_s = 0.0
+        self._kernels = None  # plugin.fused, loaded by the first account_compiled
 
     # ------------------------------------------------------------ vTypes
     def _type_index(self, type_id: str) -> int | None:
@@ -346,35 +347,22 @@ class EnergyBook:
         flat = pos_m is None or flat_road
         if flat:  # a network without elevation: flat everywhere
             n = len(code)
-            zero = np.zeros(n)
-            road = _FlatRoad(zero, zero, np.ones(n), zero, np.full(n, np.nan))
+            road = self._flat_road(n)
             if pos_m is None:
                 pos_m = np.full(n, np.nan)
         elif self._pending_z:
             # the places of seen_at in the same lookup (one call instead of two)
             n = len(code)
-            p_slots, p_code, p_pos = (np.concatenate(a) for a in zip(*self._pending_z))
-            self._pending_z.clear()
+            p_slots, p_code, p_pos = self._take_pending()
             both = self.lanes.lookup(np.concatenate([code, p_code]),
                                      np.concatenate([pos_m, p_pos]))
             self._z_prev[p_slots] = both.elevation_m[n:]
             road = type(both)(*(a[:n] for a in both))
         else:
             road = self.lanes.lookup(code, pos_m)
-        if self.grade_source == "sumo":
-            grade = np.deg2rad(slope_deg)
-            sin_g, cos_g = np.sin(grade), np.cos(grade)
-        else:
-            grade, sin_g, cos_g = road.grade_rad, road.sin_grade, road.cos_grade
-        if self._roll_factor is not None:
-            if base_roll is None:
-                base_roll = va.roll_mass_kg
-            lane_edge = self.edge_codes.lane_edge[np.maximum(code, 0)]
-            va.roll_mass_kg = base_roll * np.where(code >= 0, self._roll_factor[lane_edge], 1.0)
-        if self.wind_speed_mps > 0:
-            head, cross = wind_components(self.wind_speed_mps, self.wind_from_deg, angle_deg)
-        else:
-            head = cross = 0.0
+        grade, sin_g, cos_g = self._grade(road, slope_deg)
+        self._apply_roll_factor(va, base_roll, code)
+        head, cross = self._wind(angle_deg)
         climb = None
         if self.exact_climb and not flat:
             z = road.elevation_m
@@ -393,26 +381,66 @@ class EnergyBook:
         table.edge[slots] = edge
         self.edges.add_step(edge, entered, res.battery_j, res.wheel_j, res.distance_m, self.dt_s)
         hit = table.update_charge(slots, res.battery_j, time_s, edge, pos_m)
-        if hit.size:
-            for s in hit.tolist():
-                e = int(table.depleted_edge[s])
-                rec = {"vehicle_id": self._slot_id[s], "time_s": time_s,
-                       "edge": self.edge_ids[e] if e >= 0 else "",
-                       "pos_m": float(table.depleted_pos_m[s])}
-                self.depletions.append(rec)
-                if np.isfinite(rec["pos_m"]):  # else the caller reads the place first
-                    _log_depletion(rec)
+        self._record_depletions(hit.tolist(), time_s)
         if trace_mask is not None and trace_mask.any():
-            self._record_trace(time_s, trace_mask, slots, ids, lane_ids, speed_mps,
-                               accel_mps2, pos_m, road, grade, res)
+            idx = np.flatnonzero(trace_mask)
+            self._record_trace(time_s, idx, slots[idx], [ids[i] for i in idx],
+                               [lane_ids[i] for i in idx], speed_mps, accel_mps2, pos_m,
+                               road, grade, res)
 
-    def _record_trace(self, time_s, mask, slots, ids, lane_ids, speed, accel, pos, road,
+    # the parts of a step that account() and the compiled step share
+    @staticmethod
+    def _flat_road(n: int) -> _FlatRoad:
+        zero = np.zeros(n)
+        return _FlatRoad(zero, zero, np.ones(n), zero, np.full(n, np.nan))
+
+    def _take_pending(self):
+        """(slots, lane codes, positions) of the seen_at calls since the last step."""
+        pending = self._pending_z
+        out = pending[0] if len(pending) == 1 else tuple(
+            np.concatenate(a) for a in zip(*pending))
+        pending.clear()
+        return out
+
+    def _grade(self, road, slope_deg):
+        """(θ, sin θ, cos θ): the lane index's, or SUMO's slope with grade source sumo."""
+        if self.grade_source == "sumo":
+            grade = np.deg2rad(slope_deg)
+            return grade, np.sin(grade), np.cos(grade)
+        return road.grade_rad, road.sin_grade, road.cos_grade
+
+    def _apply_roll_factor(self, va: VehicleArrays, base_roll, code) -> None:
+        """The surface's factor on each vehicle's μ·m (per edge; none on unknown lanes)."""
+        if self._roll_factor is not None:
+            if base_roll is None:
+                base_roll = va.roll_mass_kg
+            lane_edge = self.edge_codes.lane_edge[np.maximum(code, 0)]
+            va.roll_mass_kg = base_roll * np.where(code >= 0, self._roll_factor[lane_edge], 1.0)
+
+    def _wind(self, angle_deg):
+        """(head wind, cross wind) along and across each vehicle. [m/s]"""
+        if self.wind_speed_mps > 0:
+            return wind_components(self.wind_speed_mps, self.wind_from_deg, angle_deg)
+        return 0.0, 0.0
+
+    def _record_depletions(self, hit_slots, time_s: float) -> None:
+        table = self.table
+        for s in hit_slots:
+            e = int(table.depleted_edge[s])
+            rec = {"vehicle_id": self._slot_id[s], "time_s": time_s,
+                   "edge": self.edge_ids[e] if e >= 0 else "",
+                   "pos_m": float(table.depleted_pos_m[s])}
+            self.depletions.append(rec)
+            if np.isfinite(rec["pos_m"]):  # else the caller reads the place first
+                _log_depletion(rec)
+
+    def _record_trace(self, time_s, idx, slots, ids, lane_ids, speed, accel, pos, road,
                       grade, res) -> None:
-        idx = np.flatnonzero(mask)
-        s = slots[idx]
+        """One trace row per entry ``idx`` of the step's arrays (``slots``, ``ids`` and
+        ``lane_ids`` are already those entries')."""
         f, w, tr = res.forces, res.wheels, res.traction
-        soc = self.table.charge_wh[s] / self.table.capacity_wh[s]
-        cols = (np.full(idx.size, time_s), self.table.distance_m[s], np.asarray(pos)[idx],
+        soc = self.table.charge_wh[slots] / self.table.capacity_wh[slots]
+        cols = (np.full(idx.size, time_s), self.table.distance_m[slots], np.asarray(pos)[idx],
                 np.asarray(speed)[idx], np.asarray(accel)[idx], np.asarray(grade)[idx],
                 road.curvature_1pm[idx], road.elevation_m[idx], f.roll_n[idx], f.grade_n[idx],
                 f.aero_n[idx], f.inertia_n[idx], f.total_n[idx], f.wheel_power_w[idx],
@@ -420,10 +448,145 @@ class EnergyBook:
                 w.rear_right_n[idx], tr.front_wheel_n[idx], tr.rear_wheel_n[idx],
                 tr.front_torque_nm[idx], tr.rear_torque_nm[idx], res.battery.battery_w[idx],
                 soc, tr.slip[idx])
-        lanes = [lane_ids[i] for i in idx]
-        vids = [ids[i] for i in idx]
-        self._trace_rows.append((vids, lanes, np.column_stack([np.asarray(c, dtype=float)
-                                                               for c in cols])))
+        self._trace_rows.append((list(ids), list(lane_ids),
+                                 np.column_stack([np.broadcast_to(np.asarray(c, dtype=float),
+                                                                  idx.shape) for c in cols])))
+
+    def _types_for_kernel(self):
+        """The vTypes' parameters as :func:`plugin.fused.type_columns` (cached per set of
+        vTypes)."""
+        arrays, cols, drive = self._type_table
+        if arrays is not self._type_arrays:
+            arrays = self._type_arrays
+            cols = self._kernels.type_columns(arrays)
+            drive = np.ascontiguousarray(arrays.drive_code, dtype=np.int8)
+            self._type_table = (arrays, cols, drive)
+        return cols, drive
+
+    def _static_kernel_args(self) -> tuple:
+        """The arguments of :func:`plugin.fused.step_account` that change only when a
+        table grows or a new vType arrives (built again then)."""
+        t, e = self.table, self.edges
+        key = (t.floats, self._z_prev, self._type_arrays)
+        cached = self._static_args
+        if cached is not None and all(a is b for a, b in zip(cached[0], key)):
+            return cached[1]
+        st = self.settings
+        tp, drive = self._types_for_kernel()
+        args = (st.g_mps2, 0.5 * st.air_density_kgpm3, bool(st.rolling_cos_grade),
+                st.rule == "sumo", bool(st.aux_before_efficiency),
+                self._roll_factor is not None,
+                self._roll_factor if self._roll_factor is not None else self._no_float,
+                tp, drive, *self._lane_arrays, self._lane_edge, self._internal,
+                self._z_prev, t.floats, t.ints, t.depleted,
+                e.battery_j, e.wheel_j, e.distance_m, e.time_s, e.traversals)
+        self._static_args = (key, args)
+        return args
+
+    def account_compiled(self, time_s: float, slots, vtype, speed_mps, accel_mps2,
+                         lane_code, pos_m, *, last_speed=None, angle_deg=None,
+                         slope_deg=None, trace_idx=None, ids=None, lane_ids=None,
+                         flat_road: bool = False) -> None:
+        """:meth:`account` in one compiled loop (:func:`plugin.fused.step_account`).
+
+        The same step, the same tables and the same results (the tests hold the two
+        equal), in a fraction of the time: what the step listener uses.
+
+        Parameters
+        ----------
+        time_s, speed_mps, lane_code, pos_m, angle_deg, slope_deg, flat_road
+            As for :meth:`account` (all arrays contiguous, one entry per vehicle).
+        slots : numpy.ndarray of int64
+            Slot of each vehicle (distinct).
+        vtype : numpy.ndarray of int64
+            Each vehicle's vType index (``self._slot_type[slots]``).
+        accel_mps2 : numpy.ndarray or None
+            Acceleration over the step [m/s²]; None: (v − ``last_speed``)/Δt, and
+            ``last_speed`` [m/s] is set to the speeds of this step.
+        trace_idx : numpy.ndarray of int, optional
+            Entries whose step is recorded; ``ids`` and ``lane_ids`` are then needed
+            (``lane_ids`` may be None: no lane ids in the rows).
+        """
+        if self._kernels is None:
+            self._load_kernels()
+        k = self._kernels
+        n = len(slots)
+        speed = speed_mps
+        flat = pos_m is None or flat_road
+        if pos_m is None:
+            pos_m = np.full(n, np.nan)
+        last = last_speed
+        exact = self.exact_climb and not flat
+        if exact and self._pending_z:  # where the vehicles that joined start their climb
+            p_slots, p_code, p_pos = self._take_pending()
+            z = np.empty(p_slots.size)
+            k.elevations(p_code, p_pos, *self._lane_arrays, z)
+            self._z_prev[p_slots] = z
+        tracing = trace_idx is not None and len(trace_idx) > 0
+        accel_from_speed = accel_mps2 is None
+        if tracing:  # the trace rows' acceleration, before the loop moves last_speed
+            accel_all = (speed - last) / self.dt_s if accel_from_speed else accel_mps2
+        none = self._no_float
+        sin_in = cos_in = none
+        if self.grade_source == "sumo":
+            grade = np.deg2rad(slope_deg)
+            sin_in, cos_in = np.sin(grade), np.cos(grade)
+        have_head = have_cross = False
+        head = cross = none
+        if self.wind_speed_mps > 0:
+            head, cross = self._wind(angle_deg)
+            have_head, have_cross = bool(np.any(head)), bool(np.any(cross))
+            head = np.ascontiguousarray(head, dtype=float) if have_head else none
+            cross = np.ascontiguousarray(cross, dtype=float) if have_cross else none
+        climb = np.empty(n)
+        hits = np.empty(n, dtype=np.int64)
+        n_hits = k.step_account(
+            self.dt_s, time_s, speed, speed if accel_from_speed else accel_mps2,
+            speed if last is None else last, accel_from_speed, lane_code, pos_m, slots, vtype,
+            flat, exact, self.grade_source == "sumo", sin_in, cos_in, have_head, head,
+            have_cross, cross, *self._static_kernel_args(), climb, hits)
+        if n_hits:
+            self._record_depletions(hits[:n_hits].tolist(), time_s)
+        if tracing:
+            idx = np.asarray(trace_idx, dtype=np.int64)
+            self._trace_compiled(time_s, idx, slots[idx], vtype[idx], [ids[i] for i in idx],
+                                 ["" if lane_ids is None else lane_ids[i] for i in idx],
+                                 speed[idx], np.asarray(accel_all)[idx], lane_code[idx],
+                                 pos_m[idx], None if slope_deg is None else slope_deg[idx],
+                                 None if angle_deg is None else angle_deg[idx],
+                                 climb[idx] if exact else None, flat)
+
+    def _trace_compiled(self, time_s, idx, slots, vtype, ids, lane_ids, speed, accel, code,
+                        pos, slope_deg, angle_deg, climb, flat) -> None:
+        """The trace rows of a compiled step: the traced vehicles' step evaluated again
+        with :func:`plugin.model.evaluate_step` for its forces, wheel loads and traction
+        (the accounting was done once, in the loop; the climb is the loop's)."""
+        road = self._flat_road(idx.size) if flat else self.lanes.lookup(code, pos)
+        grade, sin_g, cos_g = self._grade(road, slope_deg)
+        va = self._type_arrays.take(vtype)
+        self._apply_roll_factor(va, None, code)
+        head, cross = self._wind(angle_deg)
+        res = evaluate_step(speed, accel, grade, road.curvature_1pm, self.dt_s, va,
+                            self.settings, head, cross, sin_grade=sin_g, cos_grade=cos_g,
+                            climb_m=climb)
+        self._record_trace(time_s, np.arange(idx.size), slots, ids, lane_ids, speed, accel,
+                           pos, road, grade, res)
+
+    def _load_kernels(self) -> None:
+        """The compiled loops and the arrays they read (numba is imported here, on the
+        first compiled step, not with the package)."""
+        if self._kernels is not None:
+            return
+        from . import fused as kernels
+
+        self._kernels = kernels
+        self._lane_arrays = self.lanes.kernel_arrays()
+        self._internal = np.ascontiguousarray(self.edge_codes.internal)
+        self._lane_edge = np.ascontiguousarray(self.edge_codes.lane_edge)
+        self._type_table = (None, None, None)  # (VehicleArrays, columns, drive codes)
+        self._static_args = None
+        self._no_float = np.zeros(0)
+        self._no_bool = np.zeros(0, dtype=bool)
 
     # ------------------------------------------------------------ results
     def finish(self) -> None:
@@ -470,13 +633,18 @@ class EnergyBook:
 class _ComputeSet:
     """The vehicles computed every step, packed densely (order changes by swap-remove).
 
-    Holds each vehicle's parameters (the fields of :class:`VehicleArrays`), its slot in
-    the accounting tables, its last speed and its trace flag, so that a step needs no
-    gather: the arrays are contiguous views ``[:n]``. A departure appends; an arrival
-    moves the last vehicle into the hole. (The accounting slots stay stable.)
+    Holds each vehicle's slot in the accounting tables, its vType index, its last
+    speed, its trace flag and (``lane_reads="on-change"``) its lane code, advanced lane
+    position and re-read position, so that a step needs no gather: the arrays are
+    contiguous views ``[:n]``. A departure appends; arrivals move vehicles from the end
+    into the holes, all columns at once. (The accounting slots stay stable.)
     """
 
-    PARAMS = VehicleArrays.__slots__
+    COLUMNS = (("slot", np.int64), ("vtype", np.int64), ("last_speed", float),
+               ("traced", bool),
+               ("lane_code", np.int64),  # lanes="on-change": the lane code kept between reads
+               ("lane_pos", float),      # ... and the lane position, advanced by v·Δt
+               ("lane_end", float))      # ... the position from which the lane is read again
 
     def __init__(self, capacity: int = 256):
         self.n = 0
@@ -484,79 +652,60 @@ class _ComputeSet:
         self.pos: dict[str, int] = {}
         self.capacity = 0
         self.cols: dict[str, np.ndarray] = {}
-        self._view = None
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
-        def ext(name, dtype):
+        for name, dtype in self.COLUMNS:
             old = self.cols.get(name)
             new = np.zeros(cap, dtype=dtype)
             if old is not None:
                 new[:self.n] = old[:self.n]
             self.cols[name] = new
-
-        proto = VehicleArrays.filled(1, _EMPTY_TYPE)
-        for name in self.PARAMS:
-            ext(name, getattr(proto, name).dtype)
-        ext("slot", np.int64)
-        ext("last_speed", float)
-        ext("traced", bool)
-        ext("lane_code", np.int64)   # lanes="on-change": the lane code kept between reads
-        ext("lane_pos", float)       # ... and the lane position, advanced by v·Δt
-        ext("lane_end", float)       # ... the position from which the lane is read again
         self.capacity = cap
         self._arrays = list(self.cols.values())
-        self._view = None
 
-    def add(self, ids, slots, params: VehicleArrays, speed, traced, lane_code=-1,
-            lane_pos=np.nan, lane_end=-np.inf) -> None:
+    def add(self, ids, slots, vtype, speed, traced, lane_code=-1, lane_pos=np.nan,
+            lane_end=-np.inf) -> None:
         k = len(ids)
         if not k:
             return
         while self.n + k > self.capacity:
             self._grow(self.capacity * 2)
         sl = slice(self.n, self.n + k)
-        for name in self.PARAMS:
-            self.cols[name][sl] = getattr(params, name)
-        self.cols["slot"][sl] = slots
-        self.cols["last_speed"][sl] = speed
-        self.cols["traced"][sl] = traced
-        self.cols["lane_code"][sl] = lane_code
-        self.cols["lane_pos"][sl] = lane_pos
-        self.cols["lane_end"][sl] = lane_end
+        c = self.cols
+        c["slot"][sl] = slots
+        c["vtype"][sl] = vtype
+        c["last_speed"][sl] = speed
+        c["traced"][sl] = traced
+        c["lane_code"][sl] = lane_code
+        c["lane_pos"][sl] = lane_pos
+        c["lane_end"][sl] = lane_end
         for j, vid in enumerate(ids):
             self.pos[vid] = self.n + j
         self.ids.extend(ids)
         self.n += k
-        self._view = None
 
     def remove(self, ids) -> None:
-        changed = False
-        for vid in ids:
-            i = self.pos.pop(vid, None)
-            if i is None:
-                continue
-            last = self.n - 1
-            if i != last:
-                moved = self.ids[last]
-                self.ids[i] = moved
-                self.pos[moved] = i
-                for a in self._arrays:
-                    a[i] = a[last]
-            self.ids.pop()
-            self.n -= 1
-            changed = True
-        if changed:
-            self._view = None
-
-    def view(self) -> VehicleArrays:
-        """The parameters of the ``n`` vehicles as a VehicleArrays of views (no copy)."""
-        if self._view is None:
-            v = VehicleArrays.__new__(VehicleArrays)
-            for name in self.PARAMS:
-                setattr(v, name, self.cols[name][:self.n])
-            self._view = v
-        return self._view
+        gone = [i for i in map(self.pos.pop, ids, repeat(None)) if i is not None]
+        if not gone:
+            return
+        n = self.n
+        keep = n - len(gone)
+        # holes below the new end are filled from the survivors above it
+        holes = sorted(i for i in gone if i < keep)
+        if holes:
+            tail = set(i for i in gone if i >= keep)
+            src = [j for j in range(keep, n) if j not in tail]
+            h, j_ = np.array(holes), np.array(src)
+            for a in self._arrays:
+                a[h] = a[j_]
+            ids = self.ids
+            for h, j in zip(holes, src):
+                vid = ids[j]
+                ids[h] = vid
+                self.pos[vid] = h
+        del self.ids[keep:]
+        self.n = keep
 
     def col(self, name: str) -> np.ndarray:
         return self.cols[name][:self.n]
@@ -599,10 +748,17 @@ class RoadLoadListener(EnergyBook):
         hook that moves vehicles) the listener logs a warning and reads everything
         from then on. Over traci (subscriptions) or with the ballistic update it is
         ``"always"``.
+    fused : bool
+        Do each step's physics and accounting in the compiled loops of
+        :mod:`plugin.fused` (default), or with the NumPy functions of
+        :meth:`EnergyBook.account` (what :mod:`plugin.fcd` uses; the tests hold the two
+        equal). Both give the same reports; the compiled loops take a fraction of the
+        time per step.
     """
 
     def __init__(self, conn, lanes, vtype_params: Callable, *, reader=None, hooks=(),
-                 accel_source: str = "speed", lane_reads: str = "on-change", **kw):
+                 accel_source: str = "speed", lane_reads: str = "on-change",
+                 fused: bool = True, **kw):
         from .adapter import StateReader  # the adapter owns every SUMO call
 
         super().__init__(lanes, vtype_params, conn.step_length_s(), **kw)
@@ -637,6 +793,9 @@ class RoadLoadListener(EnergyBook):
         np.minimum.at(shortest, edge, length)
         self._lane_end = np.append(shortest[edge] - LANE_END_MARGIN_M, -np.inf)
         self._code_edge = np.append(edge, -1)
+        self.fused = bool(fused)
+        if self.fused:
+            self._load_kernels()
 
     @property
     def computing_ids(self) -> list[str]:
@@ -659,12 +818,12 @@ class RoadLoadListener(EnergyBook):
         if self.lane_reads == "on-change" or (self.exact_climb and self._need_pos):
             lane_ids, pos = self.reader.places(vids)
             code = self.lane_codes(lane_ids)
-            self._cs.add(vids, slots, self.gather(slots), speeds, traced, code, pos,
+            self._cs.add(vids, slots, self._slot_type[slots], speeds, traced, code, pos,
                          self._lane_end[code])
             if self._need_pos:  # where the first counted step's climb starts
                 self.seen_at(slots, code, pos)
         else:
-            self._cs.add(vids, slots, self.gather(slots), speeds, traced)
+            self._cs.add(vids, slots, self._slot_type[slots], speeds, traced)
 
     def step(self, t=0) -> bool:
         """Process the step that SUMO has just done. Returns True (stay attached)."""
@@ -722,22 +881,28 @@ class RoadLoadListener(EnergyBook):
             if not cs.n:
                 return
             st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change)
-        last = cs.col("last_speed")
-        if st.accel_mps2 is None:
-            accel = (st.speed_mps - last) / self.dt_s
-        else:
-            accel = st.accel_mps2
-        last[:] = st.speed_mps
         traced = cs.col("traced") if self.trace_ids else None
         if on_change:
             code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
         else:
             code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
         n_dep = len(self.depletions)
-        self.account(time_s, cs.col("slot"), cs.view(), st.speed_mps, accel, code, pos_m,
-                     angle_deg=st.angle_deg, slope_deg=st.slope_deg,
-                     base_roll=cs.col("roll_mass_kg"), trace_mask=traced, ids=cs.ids,
-                     lane_ids=lane_ids, flat_road=not self._need_pos)
+        if self.fused:
+            self.account_compiled(
+                time_s, cs.col("slot"), cs.col("vtype"), st.speed_mps, st.accel_mps2, code,
+                pos_m, last_speed=cs.col("last_speed"), angle_deg=st.angle_deg,
+                slope_deg=st.slope_deg, ids=cs.ids, lane_ids=lane_ids,
+                trace_idx=None if traced is None else np.flatnonzero(traced),
+                flat_road=not self._need_pos)
+        else:
+            last = cs.col("last_speed")
+            accel = ((st.speed_mps - last) / self.dt_s if st.accel_mps2 is None
+                     else st.accel_mps2)
+            last[:] = st.speed_mps
+            self.account(time_s, cs.col("slot"), self._type_arrays.take(cs.col("vtype")),
+                         st.speed_mps, accel, code, pos_m, angle_deg=st.angle_deg,
+                         slope_deg=st.slope_deg, trace_mask=traced, ids=cs.ids,
+                         lane_ids=lane_ids, flat_road=not self._need_pos)
         if pos_m is None and len(self.depletions) > n_dep:  # the place of a depletion
             new = self.depletions[n_dep:]
             pos = self.reader.positions([d["vehicle_id"] for d in new])
@@ -754,12 +919,21 @@ class RoadLoadListener(EnergyBook):
         n = cs.n
         code = cs.col("lane_code")
         pos = cs.col("lane_pos")
-        pos += speed * self.dt_s  # SUMO's Euler update, bit for bit
-        check = pos >= cs.col("lane_end")
-        check[(-self.steps) % LANE_CHECK_EVERY::LANE_CHECK_EVERY] = True
-        if traced is not None:
-            check |= traced
-        idx = np.flatnonzero(check)
+        end = cs.col("lane_end")
+        first = (-self.steps) % LANE_CHECK_EVERY
+        if self.fused:
+            out = np.empty(n, dtype=np.int64)
+            k = self._kernels.advance_positions(
+                pos, speed, self.dt_s, end, first, LANE_CHECK_EVERY,
+                traced if traced is not None else self._no_bool, traced is not None, out)
+            idx = out[:k]
+        else:
+            pos += speed * self.dt_s  # SUMO's Euler update, bit for bit
+            check = pos >= end
+            check[first::LANE_CHECK_EVERY] = True
+            if traced is not None:
+                check |= traced
+            idx = np.flatnonzero(check)
         lane_ids = None
         if idx.size:
             ids = cs.ids
@@ -767,7 +941,17 @@ class RoadLoadListener(EnergyBook):
             read_ids, read_pos = self.reader.places(sub)
             read_code = self.lane_codes(read_ids)
             self.lane_rereads += idx.size
-            if not self._moves_as_predicted(code[idx], pos[idx], read_code, read_pos):
+            if self.fused:
+                ok = self._kernels.check_rereads(
+                    idx, code, pos, end, read_code, read_pos, self._code_edge,
+                    self._lane_end, LANE_END_MARGIN_M, LANE_POS_TOLERANCE_M)
+            else:
+                ok = self._moves_as_predicted(code[idx], pos[idx], read_code, read_pos)
+                if ok:
+                    code[idx] = read_code
+                    pos[idx] = read_pos
+                    end[idx] = self._lane_end[read_code]
+            if not ok:
                 log.warning("lane positions do not advance by v·Δt (ballistic update, or "
                             "vehicles moved by a hook?): reading every vehicle's lane and "
                             "position from t = %.1f s on", self.time_s)
@@ -775,9 +959,9 @@ class RoadLoadListener(EnergyBook):
                 idx = np.arange(n)
                 read_ids, read_pos = self.reader.places(ids)
                 read_code = self.lane_codes(read_ids)
-            code[idx] = read_code
-            pos[idx] = read_pos
-            cs.col("lane_end")[idx] = self._lane_end[read_code]
+                code[idx] = read_code
+                pos[idx] = read_pos
+                end[idx] = self._lane_end[read_code]
             if traced is not None and traced.any():
                 lane_ids = [""] * n
                 where = dict(zip(idx.tolist(), read_ids))

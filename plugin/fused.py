@@ -1,0 +1,328 @@
+"""The step listener's per-step work as compiled loops over vehicles (pure, numba).
+
+:func:`plugin.model.evaluate_step` and the accounting of :mod:`plugin.accounting` are
+NumPy functions: about 150 array operations per step. With 1,000–2,000 vehicles each
+operation is short, and right after SUMO's own step (which evicts the caches) each
+costs 2–4 µs, so together they cost more than SUMO's C++ battery device costs SUMO.
+This module does the same work in one pass over the vehicles, compiled with numba:
+
+- :func:`step_account` — the lane-index lookup (grade, curvature, elevation), the climb
+  since the previous step, the road-load forces (eqs 34–39), the axle loads (eqs 5–10,
+  15–30 as corrected by MODEL-NOTES), traction and slip (eqs 1, 27, 30), the battery
+  power, the per-vehicle and per-edge accumulators and the state of charge with the
+  depletion record, exactly as the NumPy functions define them;
+- :func:`advance_positions` and :func:`check_rereads` — the lane-position bookkeeping of
+  ``lane_reads="on-change"`` (:class:`plugin.listener.RoadLoadListener`).
+
+The NumPy functions stay the definition: the tests hold these loops equal to them
+(tests/test_fused.py, to rounding), and :class:`plugin.listener.EnergyBook` (the FCD
+path) uses them. The loops follow the same order of floating-point operations.
+
+No simulator here; numba compiles each function on its first call and caches the
+machine code next to this file (``cache=True``), so only the first run on a machine
+pays the compilation (a few seconds).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .accounting import FLOAT_COLUMNS, INT_COLUMNS
+from .battery import J_PER_WH
+from .vehicle import DRIVE_CODES
+
+_FRONT = DRIVE_CODES["front"]
+_ALL = DRIVE_CODES["all"]
+_HALF_PI = np.pi / 2
+
+_JIT = dict(cache=True, nogil=True, error_model="numpy")
+
+# columns of plugin.accounting.SlotTable's per-slot rows (compile-time constants)
+(_BATTERY, _TRACTION, _REGEN, _AUX, _FRICTION, _WHEEL, _ROLL, _GRADE, _AERO, _INERTIA,
+ _DISTANCE, _DRIVING, _CHARGE, _CAPACITY, _INITIAL, _DEPL_TIME, _DEPL_POS) = (
+    FLOAT_COLUMNS.index(c) for c in (
+        "battery_j", "traction_j", "regen_j", "aux_j", "friction_brake_j", "wheel_j",
+        "roll_j", "grade_j", "aero_j", "inertia_j", "distance_m", "driving_s",
+        "charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
+        "depleted_pos_m"))
+_STEPS, _SLIPS, _DEPL_EDGE, _EDGE = (INT_COLUMNS.index(c) for c in (
+    "steps", "slip_steps", "depleted_edge", "edge"))
+
+#: Column order of :func:`type_columns` (per-vType parameters the loop reads).
+TYPE_COLUMNS = ("roll_mass_kg", "mass_kg", "cd_area_m2", "inertial_mass_kg",
+                "front_static_share", "mass_h_over_l_kg", "mu_peak",
+                "propulsion_efficiency", "recuperation_efficiency", "aux_power_w",
+                "max_regen_power_w", "yaw_drag_k")
+
+
+def type_columns(types) -> np.ndarray:
+    """The per-vType parameters of a :class:`plugin.vehicle.VehicleArrays` as one
+    (n_types, 12) array in :data:`TYPE_COLUMNS` order (SI units as named there)."""
+    return np.ascontiguousarray(np.column_stack(
+        [np.broadcast_to(np.asarray(getattr(types, c), dtype=float), types.mass_kg.shape)
+         for c in TYPE_COLUMNS]))
+
+
+@njit(**_JIT)
+def _road_at(c, pos, n_lanes, geometry_factor, shape_length, lane_base, global_station,
+             lane_start, table):
+    """(sin θ, cos θ, κ, z) at lane code ``c``, lane position ``pos``
+    (:meth:`elevation.lane_index.LaneIndex.lookup` for one vehicle; unknown lane:
+    (0, 1, 0, NaN))."""
+    if c < 0 or c >= n_lanes:
+        return 0.0, 1.0, 0.0, np.nan
+    off = min(pos * geometry_factor[c], shape_length[c])
+    off = max(off, 0.0)
+    key = lane_base[c] + off
+    # the last point at or before key among the lane's points (searchsorted "right" − 1
+    # on the flattened stations: the key always falls within its own lane's points)
+    lo = lane_start[c]
+    hi = lane_start[c + 1]
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if global_station[mid] <= key:
+            lo = mid + 1
+        else:
+            hi = mid
+    j = min(lo - 1, lane_start[c + 1] - 2)
+    along = off - table[j, 5]
+    kappa = table[j, 4] * along
+    kappa += table[j, 3]
+    z = table[j, 1] * along
+    z += table[j, 6]
+    return table[j, 1], table[j, 2], kappa, z
+
+
+@njit(**_JIT)
+def elevations(code, pos, n_lanes, geometry_factor, shape_length, lane_base,
+               global_station, lane_start, table, out):
+    """Road elevation at each (lane code, lane position) into ``out`` (NaN: unknown). [m]"""
+    for i in range(code.shape[0]):
+        out[i] = _road_at(code[i], pos[i], n_lanes, geometry_factor, shape_length,
+                          lane_base, global_station, lane_start, table)[3]
+
+
+@njit(**_JIT)
+def step_account(
+        # the step
+        dt, time_s, speed, accel, last_speed, accel_from_speed, code, pos, slots, vtype,
+        # the road: flat (no lookup), exact climb, SUMO's slope given; the wind
+        flat, exact_climb, grade_given, sin_in, cos_in, have_head, head, have_cross, cross,
+        # settings: g, ½ρ, cos θ on rolling, SUMO's rule, P_aux before η; rolling factors
+        g, half_rho, rolling_cos, rule_sumo, aux_before, have_roll_factor, roll_factor,
+        # the vTypes' parameters (:func:`type_columns`)
+        tp, drive_code,
+        # the lane index (:meth:`elevation.lane_index.LaneIndex.kernel_arrays`)
+        n_lanes, geometry_factor, shape_length, lane_base, global_station, lane_start,
+        table, lane_edge, internal,
+        # per slot: elevation at the previous step; plugin.accounting.SlotTable's rows
+        z_prev, sf, si, depleted,
+        # per edge
+        e_battery_j, e_wheel_j, e_distance_m, e_time_s, e_traversals,
+        # outputs: the climb of each vehicle, the slots whose battery ran out
+        climb_out, hits):
+    """One listener step for all vehicles: what :meth:`plugin.listener.EnergyBook.account`
+    does with :func:`plugin.model.evaluate_step` and the accounting tables.
+
+    Units as in those functions: speeds m/s, accelerations m/s², lane positions m,
+    times s, energies J (charge Wh), forces N. ``accel`` is not read when
+    ``accel_from_speed`` (then a = (v − v_last)/Δt and ``last_speed`` becomes v).
+    Accumulates into the per-slot and per-edge arrays in place, writes each vehicle's
+    climb Δz [m] (NaN when not booked exactly) into ``climb_out`` and returns the number
+    of slots written to ``hits`` (batteries that ran out in this step).
+    """
+    n_hits = 0
+    n_edge_lanes = lane_edge.shape[0]
+    for i in range(speed.shape[0]):
+        s = slots[i]
+        t = vtype[i]
+        v_end = speed[i]
+        if accel_from_speed:
+            a_in = (v_end - last_speed[i]) / dt
+            last_speed[i] = v_end
+        else:
+            a_in = accel[i]
+        # kinematics (plugin.model.step_kinematics)
+        if rule_sumo:
+            v = v_end
+            a = a_in
+            v_prev = v_end - a_in * dt
+        else:
+            v_prev = max(v_end - a_in * dt, 0.0)
+            v = 0.5 * (v_end + v_prev)
+            a = (v_end - v_prev) / dt
+        c = code[i]
+        # the road under the front bumper
+        if flat:
+            sg, cg, kappa, z = 0.0, 1.0, 0.0, np.nan
+        else:
+            sg, cg, kappa, z = _road_at(c, pos[i], n_lanes, geometry_factor, shape_length,
+                                        lane_base, global_station, lane_start, table)
+        if grade_given:
+            sg = sin_in[i]
+            cg = cos_in[i]
+        climb = np.nan
+        if exact_climb:
+            climb = z - z_prev[s]
+            z_prev[s] = z
+            if not np.isfinite(climb):  # no elevation before or now: the step's grade
+                climb = (sg * v) * dt
+        climb_out[i] = climb
+        # parameters
+        roll_mass = tp[t, 0]
+        if have_roll_factor and c >= 0:
+            roll_mass = roll_mass * roll_factor[lane_edge[c]]
+        mass = tp[t, 1]
+        # longitudinal forces (eqs 34-39)
+        roll = (roll_mass * g) * np.sign(v)
+        if rolling_cos:
+            roll *= cg
+        g_sin = g * sg
+        grade = mass * g_sin
+        u = v + head[i] if have_head else v
+        hrc = half_rho * tp[t, 2]
+        if have_cross:
+            psi = np.arctan2(abs(cross[i]), u)
+            psi = min(max(psi, 0.0), _HALF_PI)
+            hrc = hrc * (1.0 + tp[t, 11] * psi * psi)
+        aero = hrc * (u * abs(u))
+        inertia = tp[t, 3] * a
+        total = roll + grade
+        total += aero
+        total += inertia
+        wheel_power = total * v
+        # axle loads (eqs 5-10, 15-30)
+        centrifugal = mass * (v * v) * kappa
+        n_total = (mass * g) * cg - centrifugal
+        front = n_total * tp[t, 4] - tp[t, 5] * (g_sin + a)
+        rear = n_total - front
+        # energy of the step
+        vdt = v * dt
+        if rule_sumo:
+            e_inertia = (0.5 * tp[t, 3]) * (v_end * v_end - v_prev * v_prev)
+            e_wheel = (total - inertia) * vdt + e_inertia
+            mean_power = e_wheel / dt
+        else:
+            e_inertia = inertia * vdt
+            e_wheel = total * vdt
+            mean_power = wheel_power
+        if exact_climb:
+            e_grade = (mass * g) * climb
+            e_wheel = e_wheel + (e_grade - grade * vdt)
+            mean_power = e_wheel / dt
+        else:
+            e_grade = grade * vdt
+        # battery (plugin.battery.battery_power)
+        aux = tp[t, 9]
+        p = mean_power + aux if aux_before else mean_power
+        drive = p if p > 0.0 else 0.0
+        brake = p if p < 0.0 else 0.0
+        regen_wheel = max(brake, -tp[t, 10])
+        friction = regen_wheel - brake
+        p_traction = drive / tp[t, 7]
+        p_regen = -regen_wheel * tp[t, 8]
+        if aux_before:
+            p_battery = p_traction - p_regen
+        else:
+            p_battery = p_traction - p_regen + aux
+        e_battery = p_battery * dt
+        # slip (plugin.loads.traction)
+        fwd = 1.0 if drive_code[t] == _FRONT else 0.0
+        proportional = 1.0 if (total < 0.0 or drive_code[t] == _ALL) else 0.0
+        n_axles = front + rear
+        driven = rear + fwd * (front - rear)
+        limit = driven + proportional * (n_axles - driven)
+        limit = tp[t, 6] * max(limit, 0.0)
+        slip = abs(total) > limit
+        # per vehicle (plugin.accounting.SlotTable.add_step)
+        sf[s, _BATTERY] += e_battery
+        sf[s, _TRACTION] += p_traction * dt
+        sf[s, _REGEN] += p_regen * dt
+        sf[s, _AUX] += aux * dt
+        sf[s, _FRICTION] += friction * dt
+        sf[s, _WHEEL] += e_wheel
+        sf[s, _ROLL] += roll * vdt
+        sf[s, _GRADE] += e_grade
+        sf[s, _AERO] += aero * vdt
+        sf[s, _INERTIA] += e_inertia
+        sf[s, _DISTANCE] += vdt
+        sf[s, _DRIVING] += dt
+        si[s, _STEPS] += 1
+        if slip:
+            si[s, _SLIPS] += 1
+        # the edge the step is booked on (plugin.accounting.accounting_edges)
+        prev = si[s, _EDGE]
+        if n_edge_lanes == 0:
+            edge = -1
+        elif c < 0 or internal[c]:
+            edge = prev
+        else:
+            edge = lane_edge[c]
+        si[s, _EDGE] = edge
+        if edge >= 0:  # plugin.accounting.EdgeTable.add_step
+            e_battery_j[edge] += e_battery
+            e_wheel_j[edge] += e_wheel
+            e_distance_m[edge] += vdt
+            e_time_s[edge] += dt
+            if edge != prev:
+                e_traversals[edge] += 1
+        # state of charge (plugin.accounting.SlotTable.update_charge)
+        before = sf[s, _CHARGE]
+        after = before - e_battery / J_PER_WH
+        if after <= 0.0 and before > 0.0 and not depleted[s]:
+            depleted[s] = True
+            sf[s, _DEPL_TIME] = time_s
+            si[s, _DEPL_EDGE] = edge
+            sf[s, _DEPL_POS] = pos[i]
+            hits[n_hits] = s
+            n_hits += 1
+        sf[s, _CHARGE] = min(max(after, 0.0), sf[s, _CAPACITY])
+    return n_hits
+
+
+@njit(**_JIT)
+def advance_positions(pos, speed, dt, lane_end, first_check, every, traced, have_traced,
+                      out):
+    """Advance the lane positions by v·Δt (SUMO's Euler update) and list the vehicles
+    whose lane must be read again: those past ``lane_end``, every ``every``-th from
+    ``first_check`` and the traced ones. Returns how many indices were written to
+    ``out``. [m], [m/s], [s]"""
+    k = 0
+    for i in range(pos.shape[0]):
+        pos[i] += speed[i] * dt
+        if (pos[i] >= lane_end[i] or (i >= first_check and (i - first_check) % every == 0)
+                or (have_traced and traced[i])):
+            out[k] = i
+            k += 1
+    return k
+
+
+@njit(**_JIT)
+def check_rereads(idx, code, pos, lane_end, read_code, read_pos, code_edge, end_by_code,
+                  margin, tol):
+    """Store the lanes and positions re-read for the vehicles ``idx`` if they are what
+    SUMO's update allows (:meth:`plugin.listener.RoadLoadListener._moves_as_predicted`):
+    on the same edge the advanced position itself, on a new edge the advanced position
+    less at least the old edge's shortest lane. ``code``, ``pos`` and ``lane_end`` are
+    per vehicle, ``code_edge`` and ``end_by_code`` per lane code (their last entry for
+    an unknown lane, code −1). Returns False, storing nothing, if a vehicle moved
+    otherwise. [m]"""
+    last = end_by_code.shape[0] - 1
+    for k in range(idx.shape[0]):
+        i = idx[k]
+        c, rc = code[i], read_code[k]
+        if c < 0 or rc < 0:
+            continue
+        if code_edge[c] == code_edge[rc]:
+            if abs(read_pos[k] - pos[i]) > tol:
+                return False
+        elif read_pos[k] > pos[i] - (end_by_code[c] + margin) + tol:
+            return False
+    for k in range(idx.shape[0]):
+        i = idx[k]
+        rc = read_code[k]
+        code[i] = rc
+        pos[i] = read_pos[k]
+        lane_end[i] = end_by_code[rc] if rc >= 0 else end_by_code[last]
+    return True
