@@ -204,6 +204,7 @@ class RunOptions:
     accel_source: str = "speed"           # or "sumo": vehicle.getAcceleration
     exact_climb: bool | None = None       # grade energy m·g·Δz (None: unless SUMO's rule/slope)
     lane_reads: str = "on-change"         # or "always" (RoadLoadListener)
+    compiled: bool = True                 # per-step work in plugin.fused (False: NumPy)
     surfaces: bool = True                 # per-edge rolling factor from the network
     trace: tuple = ()
     exclude_vtypes: tuple = ()
@@ -308,7 +309,8 @@ def run(options: RunOptions) -> RunResult:
             wind_speed_mps=options.wind_speed_mps, wind_from_deg=options.wind_from_deg,
             grade_source=options.grade_source, rolling_factor=factors,
             trace=options.trace, hooks=options.hooks, accel_source=options.accel_source,
-            exact_climb=options.exact_climb, lane_reads=options.lane_reads)
+            exact_climb=options.exact_climb, lane_reads=options.lane_reads,
+            fused=options.compiled)
         end = conn.end_time_s()
         begin = conn.time_s()
         show = sys.stderr.isatty() if options.progress is None else options.progress

@@ -1,0 +1,242 @@
+"""The compiled per-step loops (plugin/fused.py) against the NumPy functions that
+define the model (plugin.model.evaluate_step and plugin.accounting), without SUMO.
+
+Two EnergyBooks get the same vehicles and the same steps; one books them with
+EnergyBook.account (NumPy), the other with EnergyBook.account_compiled. Every
+accumulator, counter, per-edge total, depletion record and trace row must agree to
+rounding (the loops do the same floating-point operations in the same order; numba and
+NumPy may differ in the last bit of a transcendental function or a contraction)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from elevation.lane_index import LaneIndex
+from plugin import fused
+from plugin.constants import DEFAULT_SETTINGS, MODEL_NOTES_SUMO_RULE, SUMO_COMPAT
+from plugin.listener import EnergyBook, LANE_CHECK_EVERY, LANE_END_MARGIN_M, RoadLoadListener
+from plugin.vehicle import VehicleParams
+
+RTOL = 1e-12
+
+TYPES = {
+    # front drive, SUMO defaults
+    "car": VehicleParams(name="car", mass_kg=1830.0),
+    # rear drive, tall CG, a regen cap and a small battery that runs out
+    "van": VehicleParams(name="van", mass_kg=3200.0, drive_axle="rear", cg_height_m=0.9,
+                         max_regen_power_w=8000.0, battery_capacity_wh=60.0,
+                         initial_charge_wh=20.0, aux_power_w=900.0, cg_to_front_m=1.1),
+    # all-wheel drive, low friction (slips), its own yaw sensitivity
+    "awd": VehicleParams(name="awd", mass_kg=2100.0, drive_axle="all", mu_peak=0.12,
+                         yaw_drag_k=5.0, propulsion_efficiency=0.9,
+                         recuperation_efficiency=0.7, cg_to_left_m=0.7),
+}
+
+
+def lanes() -> LaneIndex:
+    """Five lanes: a two-lane edge whose lanes differ in length, a crest, a junction
+    lane, a dip with a shape longer than the lane's length, and a flat lane."""
+    x = np.linspace(0.0, 200.0, 9)
+    crest = np.column_stack([x, np.zeros_like(x), 8.0 * np.sin(np.pi * x / 200.0)])
+    dip = np.column_stack([x, np.full_like(x, 50.0), -6.0 * np.sin(np.pi * x / 200.0)])
+    return LaneIndex(
+        ["a_0", "a_1", "b_0", ":j_0", "c_0", "d_0"], ["a", "a", "b", ":j", "c", "d"],
+        [100.0, 98.0, 200.0, 12.0, 190.0, 50.0],
+        [[(0, 0, 0), (100, 0, 5)], [(0, 3, 0), (98, 3, 5)], crest,
+         [(0, 0, 0), (6, 2, 0.3), (12, 3, 0.4)], dip, [(0, 0, 1), (50, 0, 1)]])
+
+
+def params(type_id):
+    return TYPES.get(type_id), "" if type_id in TYPES else "not electric"
+
+
+def book(settings, **kw) -> EnergyBook:
+    return EnergyBook(lanes(), params, 1.0, settings=settings, capacity=4, **kw)
+
+
+def drive(settings, *, steps=25, n=40, wind=0.0, grade_source="lanes", roll=False,
+          exact_climb=None, accel_given=True, trace=()):
+    """Run the same random steps through both books; returns (NumPy book, compiled book)."""
+    rng = np.random.default_rng(7)
+    kw = dict(wind_speed_mps=wind, wind_from_deg=250.0, grade_source=grade_source,
+              exact_climb=exact_climb, trace=trace)
+    if roll:
+        kw["rolling_factor"] = np.array([1.0, 1.6, 0.8, 2.0, 1.0])
+    ref, cmp_ = book(settings, **kw), book(settings, **kw)
+    ids = [f"v{i}" for i in range(n)]
+    types = [("car", "van", "awd", "ice")[i % 4] for i in range(n)]
+    for b in (ref, cmp_):
+        b.depart(ids, types, ["r"] * n, 0.0)
+    running = [v for v in ids if v in ref._slot_of]
+    slots = np.array([ref._slot_of[v] for v in running], dtype=np.int64)
+    assert_array_equal(slots, [cmp_._slot_of[v] for v in running])
+    m = len(running)
+    # where the vehicles are first seen (their first climb starts there)
+    code0 = rng.integers(0, 6, m)
+    pos0 = rng.uniform(0.0, 90.0, m)
+    for b in (ref, cmp_):
+        b.seen_at(slots, code0, pos0)
+    last = rng.uniform(0.0, 5.0, m)
+    last_cmp = last.copy()
+    for k in range(steps):
+        t = float(k + 1)
+        speed = np.maximum(last + rng.normal(0.0, 2.5, m), 0.0)
+        speed[rng.random(m) < 0.15] = 0.0          # standstill and stopping in a step
+        speed[:3] = [0.0, 30.0, 0.0] if k % 2 else [35.0, 0.0, 0.0]  # hard braking
+        accel = (speed - last) / 1.0
+        code = rng.integers(-1, 6, m)              # −1: a lane the index does not know
+        pos = rng.uniform(-2.0, 210.0, m)          # also before and past the lane ends
+        angle = rng.uniform(0.0, 360.0, m)
+        slope = rng.uniform(-6.0, 6.0, m)
+        order = rng.permutation(m)                 # the compute set's order changes
+        s, c, p = slots[order], code[order], pos[order]
+        vtype = ref._slot_type[s]
+        mask = np.array([running[i] in ref.trace_ids for i in order])
+        ids_now = [running[i] for i in order]
+        lane_ids_now = [ref.lanes.lane_ids[x] if x >= 0 else "?" for x in c]
+        ref.account(t, s, ref.gather(s), speed[order], accel[order], c, p,
+                    angle_deg=angle[order], slope_deg=slope[order], trace_mask=mask,
+                    ids=ids_now, lane_ids=lane_ids_now)
+        lc = last_cmp[order]
+        cmp_.account_compiled(t, s, vtype, speed[order], accel[order] if accel_given else None,
+                              c, p, last_speed=None if accel_given else lc,
+                              angle_deg=angle[order], slope_deg=slope[order],
+                              trace_idx=np.flatnonzero(mask), ids=ids_now,
+                              lane_ids=lane_ids_now)
+        if not accel_given:
+            assert_array_equal(lc, speed[order])   # last_speed moved on
+            last_cmp[order] = lc
+        last = speed
+    return ref, cmp_
+
+
+def assert_same(ref: EnergyBook, cmp_: EnergyBook):
+    assert_allclose(cmp_.table.floats, ref.table.floats, rtol=RTOL, atol=1e-9)
+    assert_array_equal(cmp_.table.ints, ref.table.ints)
+    assert_array_equal(cmp_.table.depleted, ref.table.depleted)
+    for name in ("battery_j", "wheel_j", "distance_m", "time_s"):
+        assert_allclose(getattr(cmp_.edges, name), getattr(ref.edges, name), rtol=RTOL,
+                        atol=1e-9)
+    assert_array_equal(cmp_.edges.traversals, ref.edges.traversals)
+    assert_allclose(cmp_._z_prev, ref._z_prev, rtol=RTOL, atol=1e-12)
+    assert cmp_.depletions == ref.depletions
+    tr, tc = ref.traces(), cmp_.traces()
+    assert tc["vehicle_id"] == tr["vehicle_id"] and tc["lane_id"] == tr["lane_id"]
+    for col in tr:
+        if col not in ("vehicle_id", "lane_id"):
+            assert_allclose(tc[col], tr[col], rtol=RTOL, atol=1e-9, err_msg=col)
+
+
+@pytest.mark.parametrize("settings", [DEFAULT_SETTINGS, SUMO_COMPAT, MODEL_NOTES_SUMO_RULE,
+                                      DEFAULT_SETTINGS.with_(rolling_cos_grade=False)],
+                         ids=["midpoint", "sumo-1.28", "model-notes-sumo", "no-cos"])
+def test_compiled_step_books_what_the_numpy_step_books(settings):
+    ref, cmp_ = drive(settings, trace=("v1", "v6"))
+    assert_same(ref, cmp_)
+    # the scenario exercised what it is meant to
+    t = ref.table
+    assert t.depleted.any() and (t.slip_steps > 0).any() and (t.friction_brake_j > 0).any()
+    assert (t.regen_j > 0).any() and len(ref.traces()["vehicle_id"]) == 50
+
+
+@pytest.mark.parametrize("case", [
+    dict(wind=9.0), dict(wind=9.0, settings=SUMO_COMPAT), dict(grade_source="sumo"),
+    dict(roll=True), dict(exact_climb=False), dict(exact_climb=True, settings=SUMO_COMPAT),
+    dict(accel_given=False), dict(accel_given=False, settings=SUMO_COMPAT),
+], ids=["wind", "wind-sumo", "sumo-slope", "surfaces", "sampled-grade", "exact-climb-sumo",
+        "accel-from-speed", "accel-from-speed-sumo"])
+def test_compiled_step_options(case):
+    case = dict(case)
+    settings = case.pop("settings", DEFAULT_SETTINGS)
+    ref, cmp_ = drive(settings, trace=("v2",), **case)
+    assert_same(ref, cmp_)
+
+
+def test_flat_network_and_empty_step():
+    ref, cmp_ = book(DEFAULT_SETTINGS), book(DEFAULT_SETTINGS)
+    for b in (ref, cmp_):
+        b.depart(["a", "b"], ["car", "van"], ["r", "r"], 0.0)
+    s = np.array([ref._slot_of["a"], ref._slot_of["b"]])
+    v, a = np.array([10.0, 4.0]), np.array([0.5, -1.0])
+    code = np.array([2, 4])
+    ref.account(1.0, s, ref.gather(s), v, a, code, None)
+    cmp_.account_compiled(1.0, s, ref._slot_type[s], v, a, code, None)
+    cmp_.account_compiled(2.0, s[:0], s[:0], v[:0], a[:0], code[:0], None)
+    assert_same(ref, cmp_)
+    assert (ref.table.grade_j[s] == 0).all()
+
+
+def test_advance_and_reread_checks_match_the_listener_rules():
+    """advance_positions / check_rereads against the NumPy rules of
+    RoadLoadListener._advance and _moves_as_predicted (written out here)."""
+    rng = np.random.default_rng(3)
+    n = 300
+    pos = rng.uniform(0.0, 100.0, n)
+    speed = rng.uniform(0.0, 20.0, n)
+    end = rng.uniform(50.0, 120.0, n)
+    traced = rng.random(n) < 0.02
+    first = 17
+    expect_pos = pos + speed * 1.0
+    check = expect_pos >= end
+    check[first::LANE_CHECK_EVERY] = True
+    check |= traced
+    out = np.empty(n, dtype=np.int64)
+    k = fused.advance_positions(pos, speed, 1.0, end, first, LANE_CHECK_EVERY, traced, True,
+                                out)
+    assert_array_equal(pos, expect_pos)
+    assert_array_equal(out[:k], np.flatnonzero(check))
+    # re-reads: three lanes on edge 0 (shortest 80 m), one on edge 1
+    code_edge = np.array([0, 0, 1, -1])
+    end_by_code = np.array([80.0, 80.0, 40.0, -np.inf]) - LANE_END_MARGIN_M
+    idx = np.array([0, 1, 2, 3])
+    code = np.array([0, 0, 1, -1, 2])
+    p = np.array([50.0, 81.0, 82.0, 5.0, 1.0])
+    lane_end = np.zeros(5)
+    good = (np.array([1, 2, 2, 0]), np.array([50.0, 1.0, 2.0, 7.0]))  # sideways, crossed x2, unknown
+    c2, p2, e2 = code.copy(), p.copy(), lane_end.copy()
+    assert fused.check_rereads(idx, c2, p2, e2, *good, code_edge, end_by_code,
+                               LANE_END_MARGIN_M, 1e-6)
+    assert_array_equal(c2[:4], good[0]) and assert_array_equal(p2[:4], good[1])
+    assert_array_equal(e2[:4], end_by_code[good[0]])
+    for bad in ((np.array([1, 2, 2, 0]), np.array([50.5, 1.0, 2.0, 7.0])),  # moved sideways 0.5 m
+                (np.array([1, 2, 2, 0]), np.array([50.0, 1.5, 2.0, 7.0]))):  # crossed, too far on
+        c3, p3 = code.copy(), p.copy()
+        assert not fused.check_rereads(idx, c3, p3, lane_end.copy(), *bad, code_edge,
+                                       end_by_code, LANE_END_MARGIN_M, 1e-6)
+        assert_array_equal(c3, code) and assert_array_equal(p3, p)  # nothing stored
+        assert RoadLoadListener._moves_as_predicted(
+            type("L", (), {"_code_edge": code_edge, "_lane_end": end_by_code})(),
+            code[idx], p[idx], *bad) is False
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("wind", [0.0, 7.0], ids=["calm", "wind"])
+def test_compiled_listener_reports_what_the_numpy_listener_reports(wind):
+    """hilltown in traffic (junctions, lane changes, departures and arrivals): the run
+    with the compiled loops and the run with the NumPy functions, same seed."""
+    from pathlib import Path
+
+    from plugin.runner import RunOptions, run
+
+    cfg = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown" / "hilltown.sumocfg"
+    res = {}
+    for compiled in (True, False):
+        r = run(RunOptions(config=cfg, end_s=240.0, compiled=compiled, wind_speed_mps=wind,
+                           wind_from_deg=300.0, trace=("bg_medium_5",), progress=False))
+        meta, tot = r.listener.vehicle_totals()
+        res[compiled] = (r.listener, meta, tot)
+    (lc, mc, tc), (ln, mn, tn) = res[True], res[False]
+    assert len(mc) > 100 and [m["vehicle_id"] for m in mc] == [m["vehicle_id"] for m in mn]
+    assert sum(m["status"] == "arrived" for m in mc) > 20
+    for k in tn:
+        assert_allclose(tc[k], tn[k], rtol=1e-9, atol=1e-6, err_msg=k)
+    for name in ("battery_j", "wheel_j", "distance_m", "time_s", "traversals"):
+        assert_allclose(getattr(lc.edges, name), getattr(ln.edges, name), rtol=1e-9,
+                        atol=1e-6, err_msg=name)
+    trc, trn = lc.traces(), ln.traces()
+    assert len(trc["vehicle_id"]) > 100 and trc["lane_id"] == trn["lane_id"]
+    for col in trn:
+        if col not in ("vehicle_id", "lane_id"):
+            assert_allclose(trc[col], trn[col], rtol=1e-9, atol=1e-6, err_msg=col)
