@@ -179,6 +179,7 @@ def compare(net, trips, vt, end, warm, rounds, label):
     best_cpu = {k: float("inf") for k in kinds}
     peak = 0
     within = []  # plugin runs: listener time / SUMO step time, step by step in one run
+    sumo_in_plugin = []  # plugin runs: SUMO's own step time (the run less the listener)
     for r in range(rounds):
         order = kinds[r % 3:] + kinds[:r % 3]
         for k in order:
@@ -186,6 +187,7 @@ def compare(net, trips, vt, end, warm, rounds, label):
             t, c, n, veh = one_run(k, net, trips, vt, end, warm, lanes)
             if k == "plugin":
                 within.append(one_run.in_listener / (t - one_run.in_listener))
+                sumo_in_plugin.append(t - one_run.in_listener)
             best[k] = min(best[k], t)
             best_cpu[k] = min(best_cpu[k], c)
             peak = max(peak, veh)
@@ -197,6 +199,9 @@ def compare(net, trips, vt, end, warm, rounds, label):
               f"best cpu {best_cpu[k]:7.2f} s (ratio {best_cpu[k] / best_cpu['plain']:.3f})")
     print(f"  within the plugin runs (listener time / SUMO step time, step by step): "
           f"{', '.join(f'{100 * w:+.1f} %' for w in within)}; best {100 * min(within):+.1f} %")
+    print(f"  SUMO's own step time in the plugin runs, best {min(sumo_in_plugin):.2f} s, against "
+          f"the best plain run: {100 * (min(sumo_in_plugin) / best['plain'] - 1):+.1f} % "
+          f"(the listener's effect on SUMO's step, e.g. through the caches)")
     for name, b in (("wall-clock", best), ("CPU time", best_cpu)):
         print(f"  {name}: plugin overhead {100 * (b['plugin'] / b['plain'] - 1):+.1f} %, "
               f"SUMO battery device {100 * (b['battery'] / b['plain'] - 1):+.1f} %")

@@ -232,13 +232,15 @@ class EdgeTable:
         Vehicle distance and vehicle time on the edge. [m], [s]
     """
 
+    #: Columns of :attr:`floats` (one row per edge: one cache line per step's update).
+    COLUMNS = ("battery_j", "wheel_j", "distance_m", "time_s")
+
     def __init__(self, n_edges: int):
         self.n_edges = int(n_edges)
         self.traversals = np.zeros(self.n_edges, dtype=np.int64)
-        self.battery_j = np.zeros(self.n_edges)
-        self.wheel_j = np.zeros(self.n_edges)
-        self.distance_m = np.zeros(self.n_edges)
-        self.time_s = np.zeros(self.n_edges)
+        self.floats = np.zeros((self.n_edges, len(self.COLUMNS)))
+        for k, name in enumerate(self.COLUMNS):
+            setattr(self, name, self.floats[:, k])
 
     def add_step(self, edge, entered, battery_j, wheel_j, distance_m, dt_s: float) -> None:
         """Add one step for all counted vehicles.

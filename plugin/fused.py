@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .accounting import FLOAT_COLUMNS, INT_COLUMNS
+from .accounting import FLOAT_COLUMNS, INT_COLUMNS, EdgeTable
 from .battery import J_PER_WH
 from .vehicle import DRIVE_CODES
 
@@ -48,6 +48,7 @@ _JIT = dict(cache=True, nogil=True, error_model="numpy")
         "depleted_pos_m"))
 _STEPS, _SLIPS, _DEPL_EDGE, _EDGE = (INT_COLUMNS.index(c) for c in (
     "steps", "slip_steps", "depleted_edge", "edge"))
+assert EdgeTable.COLUMNS == ("battery_j", "wheel_j", "distance_m", "time_s")
 
 #: Column order of :func:`type_columns` (per-vType parameters the loop reads).
 TYPE_COLUMNS = ("roll_mass_kg", "mass_kg", "cd_area_m2", "inertial_mass_kg",
@@ -64,43 +65,68 @@ def type_columns(types) -> np.ndarray:
          for c in TYPE_COLUMNS]))
 
 
+#: Columns of the per-lane rows that :func:`step_account` reads (:func:`lane_rows`).
+LANE_COLUMNS = ("geometry_factor", "shape_length_m", "lane_base_m", "first_point",
+                "end_point", "edge_code", "internal", "rolling_factor")
+
+
+def lane_rows(lanes, edge_code, internal, rolling_factor=None) -> np.ndarray:
+    """Everything the loop needs of a lane, one row of 8 numbers (one cache line) per
+    lane code, in :data:`LANE_COLUMNS` order: the lane index's geometry factor, shape
+    length [m], base station of its flattened stations [m], its first and end point in
+    the point arrays, the accounting edge code, whether it is a junction lane, and the
+    factor on the rolling coefficient of its edge (1 without surfaces)."""
+    n, gf, shape_len, base, _, start, _ = lanes.kernel_arrays()
+    factor = (np.ones(n) if rolling_factor is None
+              else np.asarray(rolling_factor, dtype=float)[np.asarray(edge_code)])
+    return np.ascontiguousarray(np.column_stack(
+        [gf, shape_len, base, start[:-1], start[1:], edge_code, internal, factor]
+    ).astype(float).reshape(n, 8))
+
+
+def piece_rows(lanes) -> np.ndarray:
+    """The lane index's piece table with the flattened station as an 8th column (one
+    cache line per piece): θ, sin θ, cos θ, κ at the start [1/m], dκ/ds [1/m²], start
+    station [m], start elevation [m], flattened station [m]."""
+    _, _, _, _, station, _, table = lanes.kernel_arrays()
+    return np.ascontiguousarray(np.column_stack([table, station]).reshape(len(station), 8))
+
+
 @njit(**_JIT)
-def _road_at(c, pos, n_lanes, geometry_factor, shape_length, lane_base, global_station,
-             lane_start, table):
+def _road_at(c, pos, lanes, pieces):
     """(sin θ, cos θ, κ, z) at lane code ``c``, lane position ``pos``
     (:meth:`elevation.lane_index.LaneIndex.lookup` for one vehicle; unknown lane:
     (0, 1, 0, NaN))."""
-    if c < 0 or c >= n_lanes:
+    if c < 0 or c >= lanes.shape[0]:
         return 0.0, 1.0, 0.0, np.nan
-    off = min(pos * geometry_factor[c], shape_length[c])
+    off = min(pos * lanes[c, 0], lanes[c, 1])
     off = max(off, 0.0)
-    key = lane_base[c] + off
+    key = lanes[c, 2] + off
     # the last point at or before key among the lane's points (searchsorted "right" − 1
     # on the flattened stations: the key always falls within its own lane's points)
-    lo = lane_start[c]
-    hi = lane_start[c + 1]
+    lo = int(lanes[c, 3])
+    end = int(lanes[c, 4])
+    hi = end
     while lo < hi:
         mid = (lo + hi) >> 1
-        if global_station[mid] <= key:
+        if pieces[mid, 7] <= key:
             lo = mid + 1
         else:
             hi = mid
-    j = min(lo - 1, lane_start[c + 1] - 2)
-    along = off - table[j, 5]
-    kappa = table[j, 4] * along
-    kappa += table[j, 3]
-    z = table[j, 1] * along
-    z += table[j, 6]
-    return table[j, 1], table[j, 2], kappa, z
+    j = min(lo - 1, end - 2)
+    along = off - pieces[j, 5]
+    kappa = pieces[j, 4] * along
+    kappa += pieces[j, 3]
+    z = pieces[j, 1] * along
+    z += pieces[j, 6]
+    return pieces[j, 1], pieces[j, 2], kappa, z
 
 
 @njit(**_JIT)
-def elevations(code, pos, n_lanes, geometry_factor, shape_length, lane_base,
-               global_station, lane_start, table, out):
+def elevations(code, pos, lanes, pieces, out):
     """Road elevation at each (lane code, lane position) into ``out`` (NaN: unknown). [m]"""
     for i in range(code.shape[0]):
-        out[i] = _road_at(code[i], pos[i], n_lanes, geometry_factor, shape_length,
-                          lane_base, global_station, lane_start, table)[3]
+        out[i] = _road_at(code[i], pos[i], lanes, pieces)[3]
 
 
 @njit(**_JIT)
@@ -109,17 +135,16 @@ def step_account(
         dt, time_s, speed, accel, last_speed, accel_from_speed, code, pos, slots, vtype,
         # the road: flat (no lookup), exact climb, SUMO's slope given; the wind
         flat, exact_climb, grade_given, sin_in, cos_in, have_head, head, have_cross, cross,
-        # settings: g, ½ρ, cos θ on rolling, SUMO's rule, P_aux before η; rolling factors
-        g, half_rho, rolling_cos, rule_sumo, aux_before, have_roll_factor, roll_factor,
+        # settings: g, ½ρ, cos θ on rolling, SUMO's rule, P_aux before η, surfaces
+        g, half_rho, rolling_cos, rule_sumo, aux_before, have_roll_factor,
         # the vTypes' parameters (:func:`type_columns`)
         tp, drive_code,
-        # the lane index (:meth:`elevation.lane_index.LaneIndex.kernel_arrays`)
-        n_lanes, geometry_factor, shape_length, lane_base, global_station, lane_start,
-        table, lane_edge, internal,
+        # the lanes and the lane index's pieces (:func:`lane_rows`, :func:`piece_rows`)
+        lanes, pieces,
         # per slot: elevation at the previous step; plugin.accounting.SlotTable's rows
         z_prev, sf, si, depleted,
-        # per edge
-        e_battery_j, e_wheel_j, e_distance_m, e_time_s, e_traversals,
+        # per edge: plugin.accounting.EdgeTable's rows and traversals
+        ef, e_traversals,
         # outputs: the climb of each vehicle, the slots whose battery ran out
         climb_out, hits):
     """One listener step for all vehicles: what :meth:`plugin.listener.EnergyBook.account`
@@ -133,7 +158,7 @@ def step_account(
     of slots written to ``hits`` (batteries that ran out in this step).
     """
     n_hits = 0
-    n_edge_lanes = lane_edge.shape[0]
+    n_lanes = lanes.shape[0]
     for i in range(speed.shape[0]):
         s = slots[i]
         t = vtype[i]
@@ -157,8 +182,7 @@ def step_account(
         if flat:
             sg, cg, kappa, z = 0.0, 1.0, 0.0, np.nan
         else:
-            sg, cg, kappa, z = _road_at(c, pos[i], n_lanes, geometry_factor, shape_length,
-                                        lane_base, global_station, lane_start, table)
+            sg, cg, kappa, z = _road_at(c, pos[i], lanes, pieces)
         if grade_given:
             sg = sin_in[i]
             cg = cos_in[i]
@@ -172,7 +196,7 @@ def step_account(
         # parameters
         roll_mass = tp[t, 0]
         if have_roll_factor and c >= 0:
-            roll_mass = roll_mass * roll_factor[lane_edge[c]]
+            roll_mass = roll_mass * lanes[c, 7]
         mass = tp[t, 1]
         # longitudinal forces (eqs 34-39)
         roll = (roll_mass * g) * np.sign(v)
@@ -253,18 +277,18 @@ def step_account(
             si[s, _SLIPS] += 1
         # the edge the step is booked on (plugin.accounting.accounting_edges)
         prev = si[s, _EDGE]
-        if n_edge_lanes == 0:
+        if n_lanes == 0:
             edge = -1
-        elif c < 0 or internal[c]:
+        elif c < 0 or lanes[c, 6] != 0.0:
             edge = prev
         else:
-            edge = lane_edge[c]
+            edge = np.int64(lanes[c, 5])
         si[s, _EDGE] = edge
         if edge >= 0:  # plugin.accounting.EdgeTable.add_step
-            e_battery_j[edge] += e_battery
-            e_wheel_j[edge] += e_wheel
-            e_distance_m[edge] += vdt
-            e_time_s[edge] += dt
+            ef[edge, 0] += e_battery
+            ef[edge, 1] += e_wheel
+            ef[edge, 2] += vdt
+            ef[edge, 3] += dt
             if edge != prev:
                 e_traversals[edge] += 1
         # state of charge (plugin.accounting.SlotTable.update_charge)

@@ -475,11 +475,9 @@ class EnergyBook:
         tp, drive = self._types_for_kernel()
         args = (st.g_mps2, 0.5 * st.air_density_kgpm3, bool(st.rolling_cos_grade),
                 st.rule == "sumo", bool(st.aux_before_efficiency),
-                self._roll_factor is not None,
-                self._roll_factor if self._roll_factor is not None else self._no_float,
-                tp, drive, *self._lane_arrays, self._lane_edge, self._internal,
+                self._roll_factor is not None, tp, drive, self._lane_rows, self._piece_rows,
                 self._z_prev, t.floats, t.ints, t.depleted,
-                e.battery_j, e.wheel_j, e.distance_m, e.time_s, e.traversals)
+                e.floats, e.traversals)
         self._static_args = (key, args)
         return args
 
@@ -520,7 +518,7 @@ class EnergyBook:
         if exact and self._pending_z:  # where the vehicles that joined start their climb
             p_slots, p_code, p_pos = self._take_pending()
             z = np.empty(p_slots.size)
-            k.elevations(p_code, p_pos, *self._lane_arrays, z)
+            k.elevations(p_code, p_pos, self._lane_rows, self._piece_rows, z)
             self._z_prev[p_slots] = z
         tracing = trace_idx is not None and len(trace_idx) > 0
         accel_from_speed = accel_mps2 is None
@@ -538,8 +536,7 @@ class EnergyBook:
             have_head, have_cross = bool(np.any(head)), bool(np.any(cross))
             head = np.ascontiguousarray(head, dtype=float) if have_head else none
             cross = np.ascontiguousarray(cross, dtype=float) if have_cross else none
-        climb = np.empty(n)
-        hits = np.empty(n, dtype=np.int64)
+        climb, hits = self._scratch(n)
         n_hits = k.step_account(
             self.dt_s, time_s, speed, speed if accel_from_speed else accel_mps2,
             speed if last is None else last, accel_from_speed, lane_code, pos_m, slots, vtype,
@@ -572,6 +569,14 @@ class EnergyBook:
         self._record_trace(time_s, np.arange(idx.size), slots, ids, lane_ids, speed, accel,
                            pos, road, grade, res)
 
+    def _scratch(self, n: int):
+        """Reused per-step buffers of at least ``n`` entries (float, int64)."""
+        f, i = self._scratch_arrays
+        if f.size < n:
+            f, i = np.empty(2 * n), np.empty(2 * n, dtype=np.int64)
+            self._scratch_arrays = (f, i)
+        return f[:n], i[:n]
+
     def _load_kernels(self) -> None:
         """The compiled loops and the arrays they read (numba is imported here, on the
         first compiled step, not with the package)."""
@@ -580,13 +585,14 @@ class EnergyBook:
         from . import fused as kernels
 
         self._kernels = kernels
-        self._lane_arrays = self.lanes.kernel_arrays()
-        self._internal = np.ascontiguousarray(self.edge_codes.internal)
-        self._lane_edge = np.ascontiguousarray(self.edge_codes.lane_edge)
+        self._lane_rows = kernels.lane_rows(self.lanes, self.edge_codes.lane_edge,
+                                            self.edge_codes.internal, self._roll_factor)
+        self._piece_rows = kernels.piece_rows(self.lanes)
         self._type_table = (None, None, None)  # (VehicleArrays, columns, drive codes)
         self._static_args = None
         self._no_float = np.zeros(0)
         self._no_bool = np.zeros(0, dtype=bool)
+        self._scratch_arrays = (np.zeros(0), np.zeros(0, dtype=np.int64))
 
     # ------------------------------------------------------------ results
     def finish(self) -> None:
@@ -652,6 +658,7 @@ class _ComputeSet:
         self.pos: dict[str, int] = {}
         self.capacity = 0
         self.cols: dict[str, np.ndarray] = {}
+        self.moved = 0  # vehicles moved into holes since the last sort()
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
@@ -704,8 +711,26 @@ class _ComputeSet:
                 vid = ids[j]
                 ids[h] = vid
                 self.pos[vid] = h
+            self.moved += len(holes)
         del self.ids[keep:]
         self.n = keep
+
+    def sort(self) -> None:
+        """Put the vehicles in the order of their ids.
+
+        That is the order of SUMO's vehicle dictionary (a ``std::map`` by id, which each
+        getter searches): reading the speeds in it costs measurably less than in the
+        order that swap-removes leave behind (grid, 1,265 vehicles, right after SUMO's
+        step: 0.29 ms sorted, 0.31 ms in departure order, 0.37 ms shuffled).
+        """
+        n = self.n
+        order = sorted(range(n), key=self.ids.__getitem__)
+        perm = np.array(order, dtype=np.int64)
+        for a in self._arrays:
+            a[:n] = a[perm]
+        self.ids = [self.ids[i] for i in order]
+        self.pos = {vid: k for k, vid in enumerate(self.ids)}
+        self.moved = 0
 
     def col(self, name: str) -> np.ndarray:
         return self.cols[name][:self.n]
@@ -863,6 +888,8 @@ class RoadLoadListener(EnergyBook):
 
     def _compute(self, time_s: float) -> None:
         cs = self._cs
+        if cs.moved > max(64, cs.n // 4):  # arrivals have shuffled the read order
+            cs.sort()
         on_change = self.lane_reads == "on-change"
         want_pos = not on_change and (
             self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
@@ -922,11 +949,11 @@ class RoadLoadListener(EnergyBook):
         end = cs.col("lane_end")
         first = (-self.steps) % LANE_CHECK_EVERY
         if self.fused:
-            out = np.empty(n, dtype=np.int64)
+            out = self._scratch(n)[1]
             k = self._kernels.advance_positions(
                 pos, speed, self.dt_s, end, first, LANE_CHECK_EVERY,
                 traced if traced is not None else self._no_bool, traced is not None, out)
-            idx = out[:k]
+            idx = out[:k].copy()  # the buffer is reused by the step
         else:
             pos += speed * self.dt_s  # SUMO's Euler update, bit for bit
             check = pos >= end
