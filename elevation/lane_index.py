@@ -105,6 +105,10 @@ class LaneIndex:
         its two ends. [1/m]
     has_elevation : bool
         False when no shape point has a z other than 0.
+    successor_code : numpy.ndarray of int64
+        The lane a vehicle at the end of each lane can only move on to (the one
+        connection's via lane or target; every junction lane has one), −1 where there
+        are none or several; from the network's connections (:meth:`from_net`).
     """
 
     def __init__(self, lane_ids: Sequence[str], edge_ids_of_lanes: Sequence[str],
@@ -162,6 +166,9 @@ class LaneIndex:
         np.cumsum(counts, out=self.lane_start[1:])
         xyz = np.concatenate(pts) if n else np.zeros((0, 3))
         self.has_elevation = bool(np.any(xyz[:, 2] != 0.0)) if n else False
+        # the lane every vehicle at a lane's end moves on to, where there is only one
+        # (from the network's connections, set by from_net; −1: none or several)
+        self.successor_code = np.full(n, -1, dtype=np.int64)
 
         # pieces, aligned with their start point; the last point of a lane is patched below
         d = np.diff(xyz, axis=0, append=xyz[-1:] if n else np.zeros((0, 3)))
@@ -312,7 +319,7 @@ class LaneIndex:
             net = sumolib.net.readNet(str(path), withInternal=True)
         except Exception as exc:  # sumolib raises whatever the XML parser raises
             raise UserError(f"cannot read the SUMO network: {exc}", where=str(path)) from None
-        ids, edges, lengths, shapes = [], [], [], []
+        ids, edges, lengths, shapes, successors = [], [], [], [], []
         recorded = []
         for edge in net.getEdges(withInternal=True):
             value = edge.getParam(NOISE_PARAM)
@@ -327,12 +334,16 @@ class LaneIndex:
                 edges.append(edge.getID())
                 lengths.append(lane.getLength())
                 shapes.append(np.asarray(lane.getShape3D(), dtype=float))
+                nxt = {c.getViaLaneID() or c.getToLane().getID() for c in lane.getOutgoing()}
+                successors.append(nxt.pop() if len(nxt) == 1 else None)
         if not ids:
             raise UserError("the network has no lanes", where=str(path))
         if noise_m is None and recorded:
             noise_m = max(recorded)
         index = cls(ids, edges, lengths, shapes, curvature_threshold_rad=curvature_threshold_rad,
                     noise_m=noise_m, source=str(path))
+        index.successor_code = np.array([index.code_of.get(x, -1) if x else -1
+                                         for x in successors], dtype=np.int64)
         if warn_flat and not index.has_elevation:
             log.warning("%s: the network has no elevation (no z on any lane): every grade "
                         "will be zero", path)

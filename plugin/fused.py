@@ -306,20 +306,47 @@ def step_account(
 
 
 @njit(**_JIT)
-def advance_positions(pos, speed, dt, lane_end, first_check, every, traced, have_traced,
-                      out):
-    """Advance the lane positions by v·Δt (SUMO's Euler update) and list the vehicles
-    whose lane must be read again: those past ``lane_end``, every ``every``-th from
-    ``first_check`` and the traced ones. Returns how many indices were written to
-    ``out``. [m], [m/s], [s]"""
+def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
+                      first_check, every, traced, have_traced, out):
+    """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
+    crossed into a lane that can only be the next one, and list those whose lane must be
+    read again.
+
+    A vehicle whose position passed the end of its lane (``pos > lane_length[c]``, the
+    test of SUMO's ``MSVehicle::executeMove``) while its lane has a single successor
+    (``successor[c] >= 0``: every junction lane, and a road lane with one connection) is
+    on that successor at ``pos − lane_length[c]`` (SUMO subtracts the same length), unless
+    that is past the successor's end too. Read again: the other vehicles within reach of
+    their lane's end (``pos >= lane_end``), every ``every``-th from ``first_check`` and
+    the traced ones. ``code``, ``pos`` and ``lane_end`` are per vehicle; ``successor``,
+    ``lane_length`` and ``end_by_code`` per lane code (``end_by_code`` has a last entry
+    for code −1). Returns (indices written to ``out``, vehicles moved on). [m], [m/s], [s]"""
     k = 0
+    n_moved = 0
+    n_lanes = successor.shape[0]
     for i in range(pos.shape[0]):
-        pos[i] += speed[i] * dt
-        if (pos[i] >= lane_end[i] or (i >= first_check and (i - first_check) % every == 0)
-                or (have_traced and traced[i])):
+        p = pos[i] + speed[i] * dt
+        pos[i] = p
+        read = False
+        if p >= lane_end[i]:
+            c = code[i]
+            nxt = successor[c] if 0 <= c < n_lanes else -1
+            if nxt >= 0 and p > lane_length[c]:
+                q = p - lane_length[c]
+                if q < end_by_code[nxt]:
+                    code[i] = nxt
+                    pos[i] = q
+                    lane_end[i] = end_by_code[nxt]
+                    n_moved += 1
+                else:
+                    read = True
+            else:
+                read = True
+        if read or (i >= first_check and (i - first_check) % every == 0) or (
+                have_traced and traced[i]):
             out[k] = i
             k += 1
-    return k
+    return k, n_moved
 
 
 @njit(**_JIT)

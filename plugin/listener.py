@@ -809,6 +809,7 @@ class RoadLoadListener(EnergyBook):
             lane_reads = "always"
         self.lane_reads = lane_reads
         self.lane_rereads = 0  # vehicle reads of lane and position with "on-change"
+        self.lane_predictions = 0  # ... and vehicles moved on to a junction lane's successor
         # the lane is read again from this position on: the shortest lane of its edge
         # (lanes of one edge may differ in length), less a margin; an unknown lane
         # (code −1, the last entry) every step
@@ -818,9 +819,34 @@ class RoadLoadListener(EnergyBook):
         np.minimum.at(shortest, edge, length)
         self._lane_end = np.append(shortest[edge] - LANE_END_MARGIN_M, -np.inf)
         self._code_edge = np.append(edge, -1)
+        self._lane_length = np.ascontiguousarray(length)
+        self._next_lane = self._predictable_successors(lanes, edge, length)
         self.fused = bool(fused)
         if self.fused:
             self._load_kernels()
+
+    @staticmethod
+    def _predictable_successors(lanes, edge, length) -> np.ndarray:
+        """Per lane code, the lane a vehicle that passes its end is on without asking
+        SUMO (−1: ask). That is the lane's single successor
+        (:attr:`elevation.lane_index.LaneIndex.successor_code`), where every lane of its
+        edge has the same length and a single successor on the same edge: a sideways
+        lane change that the listener has not seen then changes neither when the vehicle
+        leaves the edge nor the edge it enters."""
+        succ = np.asarray(getattr(lanes, "successor_code", np.full(len(edge), -1)),
+                          dtype=np.int64)
+        if succ.size == 0:
+            return succ
+        n_edges = int(edge.max()) + 1
+        succ_edge = np.where(succ >= 0, edge[np.maximum(succ, 0)], -1)
+        lo_len, hi_len = np.full(n_edges, np.inf), np.full(n_edges, -np.inf)
+        lo_se, hi_se = np.full(n_edges, n_edges), np.full(n_edges, -2)
+        np.minimum.at(lo_len, edge, length)
+        np.maximum.at(hi_len, edge, length)
+        np.minimum.at(lo_se, edge, succ_edge)
+        np.maximum.at(hi_se, edge, succ_edge)
+        ok = (lo_len == hi_len) & (lo_se == hi_se) & (lo_se >= 0)
+        return np.ascontiguousarray(np.where(ok[edge], succ, -1))
 
     @property
     def computing_ids(self) -> list[str]:
@@ -950,13 +976,26 @@ class RoadLoadListener(EnergyBook):
         first = (-self.steps) % LANE_CHECK_EVERY
         if self.fused:
             out = self._scratch(n)[1]
-            k = self._kernels.advance_positions(
-                pos, speed, self.dt_s, end, first, LANE_CHECK_EVERY,
+            k, n_moved = self._kernels.advance_positions(
+                pos, speed, self.dt_s, code, end, self._next_lane, self._lane_length,
+                self._lane_end, first, LANE_CHECK_EVERY,
                 traced if traced is not None else self._no_bool, traced is not None, out)
             idx = out[:k].copy()  # the buffer is reused by the step
-        else:
+            self.lane_predictions += n_moved
+        else:  # the same rules as plugin.fused.advance_positions, in NumPy
             pos += speed * self.dt_s  # SUMO's Euler update, bit for bit
             check = pos >= end
+            if check.any():
+                c = np.where(code >= 0, code, 0)
+                nxt = np.where(code >= 0, self._next_lane[c], -1)
+                q = pos - self._lane_length[c]
+                moved = check & (nxt >= 0) & (pos > self._lane_length[c])
+                moved &= q < self._lane_end[np.maximum(nxt, 0)]
+                code[moved] = nxt[moved]
+                pos[moved] = q[moved]
+                self.lane_predictions += int(moved.sum())
+                end[moved] = self._lane_end[nxt[moved]]
+                check &= ~moved
             check[first::LANE_CHECK_EVERY] = True
             if traced is not None:
                 check |= traced

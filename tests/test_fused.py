@@ -169,23 +169,41 @@ def test_flat_network_and_empty_step():
 
 
 def test_advance_and_reread_checks_match_the_listener_rules():
-    """advance_positions / check_rereads against the NumPy rules of
-    RoadLoadListener._advance and _moves_as_predicted (written out here)."""
+    """advance_positions / check_rereads against the rules of RoadLoadListener._advance
+    and _moves_as_predicted, written out here."""
     rng = np.random.default_rng(3)
     n = 300
-    pos = rng.uniform(0.0, 100.0, n)
+    # four lanes: 0 and 1 end in junction lane 2 (predictable: one successor), which
+    # leads to lane 3; lane 3 has no predictable successor
+    length = np.array([60.0, 60.0, 10.0, 100.0])
+    successor = np.array([-1, -1, 3, -1])
+    end_by_code = np.append(length - LANE_END_MARGIN_M, -np.inf)
+    code = rng.integers(-1, 4, n)
+    pos = rng.uniform(0.0, 1.0, n) * np.where(code >= 0, length[code], 50.0)
+    pos[:3], code[:3] = [9.5, 9.5, 9.999], [2, 2, 2]
     speed = rng.uniform(0.0, 20.0, n)
-    end = rng.uniform(50.0, 120.0, n)
+    speed[:3] = [1.0, 200.0, 0.0005]  # into lane 3; past lane 3 too; not past the end
+    end = end_by_code[code]
     traced = rng.random(n) < 0.02
     first = 17
-    expect_pos = pos + speed * 1.0
-    check = expect_pos >= end
+    # expected: advanced; on lane 2 past its end -> lane 3 at pos - 10 unless past 3 too
+    p = pos + speed * 1.0
+    want = p >= end
+    moved = want & (code == 2) & (p > 10.0) & (p - 10.0 < end_by_code[3])
+    exp_code = np.where(moved, 3, code)
+    exp_pos = np.where(moved, p - 10.0, p)
+    check = want & ~moved
     check[first::LANE_CHECK_EVERY] = True
     check |= traced
+    assert moved[0] and not moved[1] and not moved[2] and check[1] and check[2]
     out = np.empty(n, dtype=np.int64)
-    k = fused.advance_positions(pos, speed, 1.0, end, first, LANE_CHECK_EVERY, traced, True,
-                                out)
-    assert_array_equal(pos, expect_pos)
+    k, n_moved = fused.advance_positions(pos, speed, 1.0, code, end, successor, length,
+                                         end_by_code, first, LANE_CHECK_EVERY, traced, True,
+                                         out)
+    assert n_moved == moved.sum()
+    assert_array_equal(pos, exp_pos)
+    assert_array_equal(code, exp_code)
+    assert_array_equal(end, end_by_code[exp_code])
     assert_array_equal(out[:k], np.flatnonzero(check))
     # re-reads: three lanes on edge 0 (shortest 80 m), one on edge 1
     code_edge = np.array([0, 0, 1, -1])
@@ -240,3 +258,33 @@ def test_compiled_listener_reports_what_the_numpy_listener_reports(wind):
     for col in trn:
         if col not in ("vehicle_id", "lane_id"):
             assert_allclose(trc[col], trn[col], rtol=1e-9, atol=1e-6, err_msg=col)
+
+
+@pytest.mark.sumo
+def test_tracked_lanes_and_positions_are_sumos():
+    """lane_reads="on-change" with its predictions (a vehicle that leaves a junction lane
+    is put on the lane that follows it without asking SUMO): after every step, every
+    vehicle's tracked edge and lane position are SUMO's (hilltown traffic, 0.2 s steps)."""
+    from pathlib import Path
+
+    from plugin.runner import RunOptions, run
+
+    checked, wrong = [0], []
+
+    def compare(lis, time_s):
+        cs = lis._cs
+        ids = list(cs.ids)
+        lane_ids, pos = lis.reader.places(ids)
+        code = lis.lane_codes(lane_ids)
+        tracked_code, tracked_pos = cs.col("lane_code"), cs.col("lane_pos")
+        same_edge = lis._code_edge[code] == lis._code_edge[tracked_code]
+        bad = ~same_edge | (np.abs(pos - tracked_pos) > 1e-9)
+        wrong.extend((time_s, ids[i]) for i in np.flatnonzero(bad))
+        checked[0] += len(ids)
+
+    cfg = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown" / "hilltown.sumocfg"
+    res = run(RunOptions(config=cfg, end_s=240.0, hooks=(compare,), progress=False))
+    lis = res.listener
+    assert lis.lane_reads == "on-change" and checked[0] > 20_000
+    assert wrong == []
+    assert lis.lane_predictions > 100  # the check covered junction lanes left without a read
