@@ -307,7 +307,7 @@ def step_account(
 
 @njit(**_JIT)
 def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
-                      first_check, every, traced, have_traced, out):
+                      first_check, every, traced, have_traced, out, out_check):
     """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
     crossed into a lane that can only be the next one, and list those whose lane must be
     read again.
@@ -316,37 +316,38 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
     test of SUMO's ``MSVehicle::executeMove``) while its lane has a single successor
     (``successor[c] >= 0``: every junction lane, and a road lane with one connection) is
     on that successor at ``pos − lane_length[c]`` (SUMO subtracts the same length), unless
-    that is past the successor's end too. Read again: the other vehicles within reach of
-    their lane's end (``pos >= lane_end``), every ``every``-th from ``first_check`` and
-    the traced ones. ``code``, ``pos`` and ``lane_end`` are per vehicle; ``successor``,
-    ``lane_length`` and ``end_by_code`` per lane code (``end_by_code`` has a last entry
-    for code −1). Returns (indices written to ``out``, vehicles moved on). [m], [m/s], [s]"""
+    that is past the successor's end too. The lane and position of the other vehicles
+    within reach of their lane's end (``pos >= lane_end``) and of the traced ones are
+    read again (``out``); of every ``every``-th from ``first_check`` the position is
+    checked (``out_check``). ``code``, ``pos`` and ``lane_end`` are per vehicle;
+    ``successor``, ``lane_length`` and ``end_by_code`` per lane code (``end_by_code``
+    has a last entry for code −1). Returns (entries written to ``out``, to
+    ``out_check``, vehicles moved on). [m], [m/s], [s]"""
     k = 0
+    k_check = 0
     n_moved = 0
     n_lanes = successor.shape[0]
     for i in range(pos.shape[0]):
         p = pos[i] + speed[i] * dt
         pos[i] = p
-        read = False
+        read = have_traced and traced[i]
         if p >= lane_end[i]:
             c = code[i]
             nxt = successor[c] if 0 <= c < n_lanes else -1
-            if nxt >= 0 and p > lane_length[c]:
-                q = p - lane_length[c]
-                if q < end_by_code[nxt]:
-                    code[i] = nxt
-                    pos[i] = q
-                    lane_end[i] = end_by_code[nxt]
-                    n_moved += 1
-                else:
-                    read = True
+            if nxt >= 0 and p > lane_length[c] and p - lane_length[c] < end_by_code[nxt]:
+                code[i] = nxt
+                pos[i] = p - lane_length[c]
+                lane_end[i] = end_by_code[nxt]
+                n_moved += 1
             else:
                 read = True
-        if read or (i >= first_check and (i - first_check) % every == 0) or (
-                have_traced and traced[i]):
+        if read:
             out[k] = i
             k += 1
-    return k, n_moved
+        elif i >= first_check and (i - first_check) % every == 0:
+            out_check[k_check] = i
+            k_check += 1
+    return k, k_check, n_moved
 
 
 @njit(**_JIT)

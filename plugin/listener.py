@@ -810,6 +810,7 @@ class RoadLoadListener(EnergyBook):
         self.lane_reads = lane_reads
         self.lane_rereads = 0  # vehicle reads of lane and position with "on-change"
         self.lane_predictions = 0  # ... and vehicles moved on to a junction lane's successor
+        self.lane_checks = 0  # ... and positions read to check the advanced ones
         # the lane is read again from this position on: the shortest lane of its edge
         # (lanes of one edge may differ in length), less a margin; an unknown lane
         # (code −1, the last entry) every step
@@ -975,12 +976,14 @@ class RoadLoadListener(EnergyBook):
         end = cs.col("lane_end")
         first = (-self.steps) % LANE_CHECK_EVERY
         if self.fused:
-            out = self._scratch(n)[1]
-            k, n_moved = self._kernels.advance_positions(
+            out = np.empty(n, dtype=np.int64)
+            out_check = self._scratch(n)[1]
+            k, k_check, n_moved = self._kernels.advance_positions(
                 pos, speed, self.dt_s, code, end, self._next_lane, self._lane_length,
                 self._lane_end, first, LANE_CHECK_EVERY,
-                traced if traced is not None else self._no_bool, traced is not None, out)
-            idx = out[:k].copy()  # the buffer is reused by the step
+                traced if traced is not None else self._no_bool, traced is not None, out,
+                out_check)
+            idx, checked = out[:k], out_check[:k_check]
             self.lane_predictions += n_moved
         else:  # the same rules as plugin.fused.advance_positions, in NumPy
             pos += speed * self.dt_s  # SUMO's Euler update, bit for bit
@@ -996,10 +999,20 @@ class RoadLoadListener(EnergyBook):
                 self.lane_predictions += int(moved.sum())
                 end[moved] = self._lane_end[nxt[moved]]
                 check &= ~moved
-            check[first::LANE_CHECK_EVERY] = True
             if traced is not None:
                 check |= traced
-            idx = np.flatnonzero(check)
+            rotating = np.zeros(n, dtype=bool)
+            rotating[first::LANE_CHECK_EVERY] = True
+            idx, checked = np.flatnonzero(check), np.flatnonzero(rotating & ~check)
+        if checked.size:
+            # the check: a vehicle short of its lane's end is where v·Δt put it; one
+            # that is not has its lane read too (and the rule below ends "on-change")
+            ids = cs.ids
+            at = self.reader.positions([ids[i] for i in checked.tolist()])
+            self.lane_checks += checked.size
+            off = np.abs(at - pos[checked]) > LANE_POS_TOLERANCE_M
+            if off.any():
+                idx = np.union1d(idx, checked[off])
         lane_ids = None
         if idx.size:
             ids = cs.ids

@@ -192,19 +192,20 @@ def test_advance_and_reread_checks_match_the_listener_rules():
     moved = want & (code == 2) & (p > 10.0) & (p - 10.0 < end_by_code[3])
     exp_code = np.where(moved, 3, code)
     exp_pos = np.where(moved, p - 10.0, p)
-    check = want & ~moved
-    check[first::LANE_CHECK_EVERY] = True
-    check |= traced
+    check = (want & ~moved) | traced
+    rotating = np.zeros(n, dtype=bool)
+    rotating[first::LANE_CHECK_EVERY] = True
     assert moved[0] and not moved[1] and not moved[2] and check[1] and check[2]
-    out = np.empty(n, dtype=np.int64)
-    k, n_moved = fused.advance_positions(pos, speed, 1.0, code, end, successor, length,
-                                         end_by_code, first, LANE_CHECK_EVERY, traced, True,
-                                         out)
+    out, out_check = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    k, k_check, n_moved = fused.advance_positions(
+        pos, speed, 1.0, code, end, successor, length, end_by_code, first,
+        LANE_CHECK_EVERY, traced, True, out, out_check)
     assert n_moved == moved.sum()
     assert_array_equal(pos, exp_pos)
     assert_array_equal(code, exp_code)
     assert_array_equal(end, end_by_code[exp_code])
     assert_array_equal(out[:k], np.flatnonzero(check))
+    assert_array_equal(out_check[:k_check], np.flatnonzero(rotating & ~check))
     # re-reads: three lanes on edge 0 (shortest 80 m), one on edge 1
     code_edge = np.array([0, 0, 1, -1])
     end_by_code = np.array([80.0, 80.0, 40.0, -np.inf]) - LANE_END_MARGIN_M
