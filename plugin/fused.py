@@ -351,6 +351,18 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
 
 
 @njit(**_JIT)
+def strays(idx, read_pos, pos, tol, out):
+    """Of the vehicles ``idx``, those whose read position differs from the advanced one
+    ``pos[idx]`` by more than ``tol`` (into ``out``; returns how many). [m]"""
+    k = 0
+    for j in range(idx.shape[0]):
+        if abs(read_pos[j] - pos[idx[j]]) > tol:
+            out[k] = idx[j]
+            k += 1
+    return k
+
+
+@njit(**_JIT)
 def check_rereads(idx, code, pos, lane_end, read_code, read_pos, code_edge, end_by_code,
                   margin, tol):
     """Store the lanes and positions re-read for the vehicles ``idx`` if they are what

@@ -1010,9 +1010,13 @@ class RoadLoadListener(EnergyBook):
             ids = cs.ids
             at = self.reader.positions([ids[i] for i in checked.tolist()])
             self.lane_checks += checked.size
-            off = np.abs(at - pos[checked]) > LANE_POS_TOLERANCE_M
-            if off.any():
-                idx = np.union1d(idx, checked[off])
+            if self.fused:
+                off = np.empty(checked.size, dtype=np.int64)
+                off = off[:self._kernels.strays(checked, at, pos, LANE_POS_TOLERANCE_M, off)]
+            else:
+                off = checked[np.abs(at - pos[checked]) > LANE_POS_TOLERANCE_M]
+            if off.size:
+                idx = np.union1d(idx, off)
         lane_ids = None
         if idx.size:
             ids = cs.ids

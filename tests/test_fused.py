@@ -206,6 +206,12 @@ def test_advance_and_reread_checks_match_the_listener_rules():
     assert_array_equal(end, end_by_code[exp_code])
     assert_array_equal(out[:k], np.flatnonzero(check))
     assert_array_equal(out_check[:k_check], np.flatnonzero(rotating & ~check))
+    # the check: positions read back, one of them 1 mm off
+    chk = out_check[:k_check].copy()
+    read_back = pos[chk].copy()
+    read_back[1] += 1e-3
+    off = np.empty(chk.size, dtype=np.int64)
+    assert_array_equal(off[:fused.strays(chk, read_back, pos, 1e-6, off)], chk[1:2])
     # re-reads: three lanes on edge 0 (shortest 80 m), one on edge 1
     code_edge = np.array([0, 0, 1, -1])
     end_by_code = np.array([80.0, 80.0, 40.0, -np.inf]) - LANE_END_MARGIN_M
