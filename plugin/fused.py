@@ -351,6 +351,21 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
 
 
 @njit(**_JIT)
+def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, lane_end):
+    """``a[holes] = a[src]`` for each column of the listener's compute set (one pass
+    instead of one NumPy call per column)."""
+    for k in range(holes.shape[0]):
+        h, j = holes[k], src[k]
+        slot[h] = slot[j]
+        vtype[h] = vtype[j]
+        last_speed[h] = last_speed[j]
+        traced[h] = traced[j]
+        lane_code[h] = lane_code[j]
+        lane_pos[h] = lane_pos[j]
+        lane_end[h] = lane_end[j]
+
+
+@njit(**_JIT)
 def strays(idx, read_pos, pos, tol, out):
     """Of the vehicles ``idx``, those whose read position differs from the advanced one
     ``pos[idx]`` by more than ``tol`` (into ``out``; returns how many). [m]"""

@@ -659,6 +659,7 @@ class _ComputeSet:
         self.capacity = 0
         self.cols: dict[str, np.ndarray] = {}
         self.moved = 0  # vehicles moved into holes since the last sort()
+        self.kernels = None  # plugin.fused, when the listener runs the compiled loops
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
@@ -699,13 +700,17 @@ class _ComputeSet:
         n = self.n
         keep = n - len(gone)
         # holes below the new end are filled from the survivors above it
-        holes = sorted(i for i in gone if i < keep)
+        holes = [i for i in gone if i < keep]
         if holes:
-            tail = set(i for i in gone if i >= keep)
+            holes.sort()
+            tail = set(gone)
             src = [j for j in range(keep, n) if j not in tail]
-            h, j_ = np.array(holes), np.array(src)
-            for a in self._arrays:
-                a[h] = a[j_]
+            h, j_ = np.array(holes, dtype=np.int64), np.array(src, dtype=np.int64)
+            if self.kernels is not None:
+                self.kernels.move_rows(h, j_, *self._arrays)
+            else:
+                for a in self._arrays:
+                    a[h] = a[j_]
             ids = self.ids
             for h, j in zip(holes, src):
                 vid = ids[j]
@@ -825,6 +830,7 @@ class RoadLoadListener(EnergyBook):
         self.fused = bool(fused)
         if self.fused:
             self._load_kernels()
+            self._cs.kernels = self._kernels
 
     @staticmethod
     def _predictable_successors(lanes, edge, length) -> np.ndarray:
@@ -860,22 +866,36 @@ class RoadLoadListener(EnergyBook):
 
     def _join(self, ids, speeds) -> None:
         """Vehicles that are computed from the next step on (departed, teleport ended)."""
-        keep = [k for k, v in enumerate(ids) if v in self._slot_of]
+        slot_of = self._slot_of
+        keep = [k for k, v in enumerate(ids) if v in slot_of]
         if not keep:
             return
-        vids = [ids[k] for k in keep]
-        slots = np.fromiter((self._slot_of[v] for v in vids), np.int64, len(vids))
-        traced = np.fromiter((v in self.trace_ids for v in vids), bool, len(vids))
-        speeds = np.asarray(speeds, float)[keep]
+        if len(keep) < len(ids):
+            ids = [ids[k] for k in keep]
+            speeds = np.asarray(speeds, float)[keep]
+        slots = np.array([slot_of[v] for v in ids], dtype=np.int64)
+        traced = (np.array([v in self.trace_ids for v in ids], dtype=bool) if self.trace_ids
+                  else False)
         if self.lane_reads == "on-change" or (self.exact_climb and self._need_pos):
-            lane_ids, pos = self.reader.places(vids)
+            lane_ids, pos = self.reader.places(ids)
             code = self.lane_codes(lane_ids)
-            self._cs.add(vids, slots, self._slot_type[slots], speeds, traced, code, pos,
+            self._cs.add(ids, slots, self._slot_type[slots], speeds, traced, code, pos,
                          self._lane_end[code])
             if self._need_pos:  # where the first counted step's climb starts
                 self.seen_at(slots, code, pos)
         else:
-            self._cs.add(vids, slots, self._slot_type[slots], speeds, traced)
+            self._cs.add(ids, slots, self._slot_type[slots], speeds, traced)
+
+    def seen_at(self, slots, lane_code, pos_m) -> None:
+        if self.fused and self.exact_climb and len(slots):
+            # the compiled loops look the elevation up at once (no batching needed)
+            z = np.empty(len(slots))
+            self._kernels.elevations(np.asarray(lane_code, dtype=np.int64),
+                                     np.asarray(pos_m, dtype=float), self._lane_rows,
+                                     self._piece_rows, z)
+            self._z_prev[np.asarray(slots, dtype=np.int64)] = z
+        else:
+            super().seen_at(slots, lane_code, pos_m)
 
     def step(self, t=0) -> bool:
         """Process the step that SUMO has just done. Returns True (stay attached)."""
@@ -898,15 +918,17 @@ class RoadLoadListener(EnergyBook):
             back = [v for v in ev.teleport_end if v in self._slot_of and v not in self._cs.pos]
             self._join(back, self.reader.speeds(back))
         if ev.departed:
-            arrived = set(ev.arrived)
-            ids = [v for v in ev.departed if v not in self._slot_of]
+            slot_of = self._slot_of
+            ids = [v for v in ev.departed if v not in slot_of]
             info = self.reader.depart_info(ids)
             routes = [r if r and not r.startswith("!") else f"{a}->{b}"  # a trip: its OD
                       for r, a, b in zip(info.route_ids, info.first_edges, info.last_edges)]
             self.depart(ids, info.type_ids, routes, time_s)
-            both = [v for v in ids if v in arrived]  # inserted and gone in one step
-            if both:
-                self._close(both, time_s, "arrived")
+            if ev.arrived:
+                arrived = set(ev.arrived)
+                both = [v for v in ids if v in arrived]  # inserted and gone in one step
+                if both:
+                    self._close(both, time_s, "arrived")
             self._join(ids, info.speeds)
         self.steps += 1
         for hook in self.hooks:
