@@ -46,7 +46,8 @@ ENERGY_FIELDS = (
 COUNT_FIELDS = ("steps", "slip_steps", "teleports")
 #: Per-slot state besides the accumulators (float, then int).
 STATE_FIELDS = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
-                "depleted_pos_m")
+                "depleted_pos_m",
+                "z_prev_m")  # road elevation under the vehicle at its last step seen (NaN: unknown)
 INT_STATE_FIELDS = ("depleted_edge", "edge")
 #: Column order of :attr:`SlotTable.floats` and :attr:`SlotTable.ints`.
 FLOAT_COLUMNS = ENERGY_FIELDS + STATE_FIELDS
@@ -148,7 +149,7 @@ class SlotTable:
         """Copy of the totals of ``slots`` (the vehicles keep running)."""
         slots = np.asarray(slots, dtype=np.int64)
         f, i = self.floats[slots], self.ints[slots]
-        out = {name: f[:, k] for k, name in enumerate(FLOAT_COLUMNS)}
+        out = {name: f[:, k] for k, name in enumerate(FLOAT_COLUMNS) if name != "z_prev_m"}
         out.update({name: i[:, k] for k, name in enumerate(INT_COLUMNS) if name != "edge"})
         out["depleted"] = self.depleted[slots]
         return out

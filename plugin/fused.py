@@ -40,12 +40,11 @@ _JIT = dict(cache=True, nogil=True, error_model="numpy")
 
 # columns of plugin.accounting.SlotTable's per-slot rows (compile-time constants)
 (_BATTERY, _TRACTION, _REGEN, _AUX, _FRICTION, _WHEEL, _ROLL, _GRADE, _AERO, _INERTIA,
- _DISTANCE, _DRIVING, _CHARGE, _CAPACITY, _INITIAL, _DEPL_TIME, _DEPL_POS) = (
+ _DISTANCE, _DRIVING, _CHARGE, _CAPACITY, _DEPL_TIME, _DEPL_POS, _Z_PREV) = (
     FLOAT_COLUMNS.index(c) for c in (
         "battery_j", "traction_j", "regen_j", "aux_j", "friction_brake_j", "wheel_j",
         "roll_j", "grade_j", "aero_j", "inertia_j", "distance_m", "driving_s",
-        "charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
-        "depleted_pos_m"))
+        "charge_wh", "capacity_wh", "depleted_time_s", "depleted_pos_m", "z_prev_m"))
 _STEPS, _SLIPS, _DEPL_EDGE, _EDGE = (INT_COLUMNS.index(c) for c in (
     "steps", "slip_steps", "depleted_edge", "edge"))
 assert EdgeTable.COLUMNS == ("battery_j", "wheel_j", "distance_m", "time_s")
@@ -141,8 +140,9 @@ def step_account(
         tp, drive_code,
         # the lanes and the lane index's pieces (:func:`lane_rows`, :func:`piece_rows`)
         lanes, pieces,
-        # per slot: elevation at the previous step; plugin.accounting.SlotTable's rows
-        z_prev, sf, si, depleted,
+        # per slot: plugin.accounting.SlotTable's rows (with the elevation at the
+        # previous step)
+        sf, si, depleted,
         # per edge: plugin.accounting.EdgeTable's rows and traversals
         ef, e_traversals,
         # outputs: the climb of each vehicle, the slots whose battery ran out
@@ -188,8 +188,8 @@ def step_account(
             cg = cos_in[i]
         climb = np.nan
         if exact_climb:
-            climb = z - z_prev[s]
-            z_prev[s] = z
+            climb = z - sf[s, _Z_PREV]
+            sf[s, _Z_PREV] = z
             if not np.isfinite(climb):  # no elevation before or now: the step's grade
                 climb = (sg * v) * dt
         climb_out[i] = climb

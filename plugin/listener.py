@@ -163,8 +163,6 @@ class EnergyBook:
             if np.any(f != 1.0):
                 self._roll_factor = f
         self.table = SlotTable(capacity)
-        # road elevation under each slot's vehicle at its last step seen (NaN: unknown)
-        self._z_prev = np.full(self.table.capacity, np.nan)
         self._pending_z: list[tuple] = []  # (slots, lane codes, positions) of seen_at
         # each slot's vType (an index into the types' parameter arrays)
         self._slot_type = np.zeros(self.table.capacity, dtype=np.int64)
@@ -200,13 +198,18 @@ class EnergyBook:
         return self._types[type_id]
 
     # ------------------------------------------------------------ slots
+    @property
+    def _z_prev(self) -> np.ndarray:
+        """Road elevation under each slot's vehicle at its last step seen (NaN: unknown;
+        a column of the slot table). [m]"""
+        return self.table.z_prev_m
+
     def _ensure_capacity(self) -> None:
         cap = self.table.capacity
         if len(self._slot_type) < cap:
             old = len(self._slot_type)
             self._slot_type = np.concatenate([self._slot_type, np.zeros(cap - old, np.int64)])
             self._slot_id.extend([""] * (cap - old))
-            self._z_prev = np.concatenate([self._z_prev, np.full(cap - old, np.nan)])
 
     def depart(self, ids, type_ids, route_keys, time_s: float) -> None:
         """Open slots for departing vehicles (their first step is not charged).
@@ -235,7 +238,6 @@ class EnergyBook:
                                 types.initial_charge_wh[tix])
         self._ensure_capacity()
         self._slot_type[slots] = tix
-        self._z_prev[slots] = np.nan
         for k, slot in zip(keep, slots.tolist()):
             vid = ids[k]
             self._slot_of[vid] = slot
@@ -467,7 +469,7 @@ class EnergyBook:
         """The arguments of :func:`plugin.fused.step_account` that change only when a
         table grows or a new vType arrives (built again then)."""
         t, e = self.table, self.edges
-        key = (t.floats, self._z_prev, self._type_arrays)
+        key = (t.floats, self._type_arrays)
         cached = self._static_args
         if cached is not None and all(a is b for a, b in zip(cached[0], key)):
             return cached[1]
@@ -476,7 +478,7 @@ class EnergyBook:
         args = (st.g_mps2, 0.5 * st.air_density_kgpm3, bool(st.rolling_cos_grade),
                 st.rule == "sumo", bool(st.aux_before_efficiency),
                 self._roll_factor is not None, tp, drive, self._lane_rows, self._piece_rows,
-                self._z_prev, t.floats, t.ints, t.depleted,
+                t.floats, t.ints, t.depleted,
                 e.floats, e.traversals)
         self._static_args = (key, args)
         return args
