@@ -47,6 +47,8 @@ import time
 import tracemalloc
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
@@ -180,19 +182,23 @@ def compare(net, trips, vt, end, warm, rounds, label):
     peak = 0
     within = []  # plugin runs: listener time / SUMO step time, step by step in one run
     sumo_in_plugin = []  # plugin runs: SUMO's own step time (the run less the listener)
+    per_round = []  # (plugin / plain, battery / plain) of each round: runs minutes apart
     for r in range(rounds):
         order = kinds[r % 3:] + kinds[:r % 3]
+        this = {}
         for k in order:
             gc.collect()
             t, c, n, veh = one_run(k, net, trips, vt, end, warm, lanes)
             if k == "plugin":
                 within.append(one_run.in_listener / (t - one_run.in_listener))
                 sumo_in_plugin.append(t - one_run.in_listener)
+            this[k] = t
             best[k] = min(best[k], t)
             best_cpu[k] = min(best_cpu[k], c)
             peak = max(peak, veh)
             print(f"  round {r + 1} {k:8s} wall {t:7.2f} s, cpu {c:7.2f} s for {n} steps "
                   f"({1e3 * t / max(n, 1):.2f} ms/step)", flush=True)
+        per_round.append((this["plugin"] / this["plain"], this["battery"] / this["plain"]))
     print(f"{label}: up to {peak} vehicles in the network at once, {n} timed steps")
     for k in kinds:
         print(f"  {k:8s} best wall {best[k]:7.2f} s (ratio {best[k] / best['plain']:.3f})   "
@@ -202,6 +208,10 @@ def compare(net, trips, vt, end, warm, rounds, label):
     print(f"  SUMO's own step time in the plugin runs, best {min(sumo_in_plugin):.2f} s, against "
           f"the best plain run: {100 * (min(sumo_in_plugin) / best['plain'] - 1):+.1f} % "
           f"(the listener's effect on SUMO's step, e.g. through the caches)")
+    med = np.median(np.array(per_round), axis=0)
+    print("  per round (the three runs within a minute or so), wall-clock against plain: plugin "
+          f"{', '.join(f'{100 * (a - 1):+.1f} %' for a, _ in per_round)}; median "
+          f"{100 * (med[0] - 1):+.1f} %; SUMO battery device median {100 * (med[1] - 1):+.1f} %")
     for name, b in (("wall-clock", best), ("CPU time", best_cpu)):
         print(f"  {name}: plugin overhead {100 * (b['plugin'] / b['plain'] - 1):+.1f} %, "
               f"SUMO battery device {100 * (b['battery'] / b['plain'] - 1):+.1f} %")

@@ -10,14 +10,18 @@ Per step, for all vehicles at once:
 
 1. the step's events: arrivals close their slots (the totals are kept), teleports
    start and end, departures open slots;
-2. one batched read of speed, lane and lane position (plus the heading when there is
-   wind, SUMO's slope when asked for, SUMO's acceleration with ``accel_source="sumo"``;
-   by default the acceleration is the change of speed over the step, which is what
-   SUMO reports);
-3. one :meth:`elevation.lane_index.LaneIndex.lookup` for grade and vertical curvature
-   under every vehicle;
-4. one :func:`plugin.model.evaluate_step` for forces, wheel loads, traction, power;
-5. the accounting (:mod:`plugin.accounting`): per vehicle, per edge, state of charge.
+2. one batched read of the speeds (plus the heading when there is wind, SUMO's slope
+   when asked for, SUMO's acceleration with ``accel_source="sumo"``; by default the
+   acceleration is the change of speed over the step, which is what SUMO reports); the
+   lanes and lane positions are tracked and read only where they may have changed
+   (``lane_reads``);
+3. one compiled pass over the vehicles (:func:`plugin.fused.step_account`, numba): the
+   lane-index lookup for grade and vertical curvature, the road load, wheel loads,
+   traction and power of :func:`plugin.model.evaluate_step`, and the accounting of
+   :mod:`plugin.accounting` (per vehicle, per edge, state of charge). With
+   ``fused=False`` the same step runs as those NumPy functions
+   (:meth:`EnergyBook.account`), which remain the model's definition and the FCD path's
+   code; the tests hold the two equal.
 
 Which steps count (the same rules as SUMO's battery device, MODEL-NOTES "SUMO facts"):
 
@@ -76,7 +80,7 @@ LANE_READS = ("on-change", "always")
 #: With ``lane_reads="on-change"``, a vehicle's lane is read again once its position is
 #: within this distance of the end of the shortest lane of its edge. [m]
 LANE_END_MARGIN_M = 0.001
-#: ... and every step a rotating 1/LANE_CHECK_EVERY of the other vehicles is read too.
+#: ... and every step the position of a rotating 1/LANE_CHECK_EVERY of the others (the check).
 LANE_CHECK_EVERY = 64
 #: A re-read position on the same lane that differs from the advanced one by more
 #: than this ends "on-change". [m]
@@ -771,9 +775,11 @@ class RoadLoadListener(EnergyBook):
         can only be on a new lane of its route after its position has passed the end
         of its lane. So the lane and position are read only for the vehicles whose
         advanced position has come within :data:`LANE_END_MARGIN_M` of the end of the
-        shortest lane of their edge, for traced vehicles, and for a rotating 1/64 of
-        the others each step (the check). A sideways lane change is not seen until
-        then: the vehicle keeps the lane code of its edge's neighbouring lane, which
+        shortest lane of their edge and for traced vehicles; a vehicle that passes the
+        end of a lane with a single successor (every junction lane) is moved on to it
+        at ``pos − length`` as SUMO does, without a read; and the position of a
+        rotating 1/64 of the others is read each step (the check; their lane too if the
+        position is off). A sideways lane change is not seen until then: the vehicle keeps the lane code of its edge's neighbouring lane, which
         has the same elevation profile and the same edge (netconvert offsets the lanes
         of an edge sideways with the edge's z). Whenever a re-read position on an
         unchanged lane differs from the advanced one (``--step-method.ballistic``, a
