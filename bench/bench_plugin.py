@@ -53,6 +53,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from plugin import adapter  # noqa: E402
+from plugin.perf import keep_freed_memory  # noqa: E402
 from plugin.listener import RoadLoadListener  # noqa: E402
 from plugin.runner import VTypeCatalog  # noqa: E402
 from plugin.sumo_tools import binary, sumo_home, tool  # noqa: E402
@@ -300,6 +301,8 @@ def memory(net, trips, vt, end):
 
 
 def main(argv=None):
+    # as `roadload run` and plugin.runner.run do, for all three kinds alike
+    keep_freed_memory()
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("what", choices=("grid", "city", "reads", "memory"))
     ap.add_argument("--rounds", type=int, default=3)
