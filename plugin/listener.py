@@ -60,8 +60,6 @@ TRACE_COLUMNS = (
     "battery_w", "soc", "slip",
 )
 
-_EMPTY_TYPE = VehicleParams(name="_empty_slot", mass_kg=1000.0)
-
 
 class _FlatRoad(NamedTuple):
     """What the lane index would answer on a network without elevation."""
@@ -779,9 +777,10 @@ class RoadLoadListener(EnergyBook):
         end of a lane with a single successor (every junction lane) is moved on to it
         at ``pos − length`` as SUMO does, without a read; and the position of a
         rotating 1/64 of the others is read each step (the check; their lane too if the
-        position is off). A sideways lane change is not seen until then: the vehicle keeps the lane code of its edge's neighbouring lane, which
-        has the same elevation profile and the same edge (netconvert offsets the lanes
-        of an edge sideways with the edge's z). Whenever a re-read position on an
+        position is off). A sideways lane change is not seen until then: the vehicle
+        keeps the lane code of its edge's neighbouring lane, which has the same
+        elevation profile and the same edge (netconvert offsets the lanes of an edge
+        sideways with the edge's z). Whenever a re-read position on an
         unchanged lane differs from the advanced one (``--step-method.ballistic``, a
         hook that moves vehicles) the listener logs a warning and reads everything
         from then on. Over traci (subscriptions) or with the ballistic update it is

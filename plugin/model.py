@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .battery import BatteryPower, battery_power
+from .battery import battery_power
 from .constants import DEFAULT_SETTINGS, ModelSettings
 from .loads import AxleLoads, Traction, WheelLoads, traction, wheel_loads_by_share
 from .physics import RoadLoad, drag_coefficient_yaw, yaw_angle

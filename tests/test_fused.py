@@ -219,7 +219,8 @@ def test_advance_and_reread_checks_match_the_listener_rules():
     code = np.array([0, 0, 1, -1, 2])
     p = np.array([50.0, 81.0, 82.0, 5.0, 1.0])
     lane_end = np.zeros(5)
-    good = (np.array([1, 2, 2, 0]), np.array([50.0, 1.0, 2.0, 7.0]))  # sideways, crossed x2, unknown
+    # sideways, crossed, crossed, unknown lane
+    good = (np.array([1, 2, 2, 0]), np.array([50.0, 1.0, 2.0, 7.0]))
     c2, p2, e2 = code.copy(), p.copy(), lane_end.copy()
     assert fused.check_rereads(idx, c2, p2, e2, *good, code_edge, end_by_code,
                                LANE_END_MARGIN_M, 1e-6)
