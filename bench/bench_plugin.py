@@ -21,11 +21,15 @@ demand) three times, in an order that rotates from round to round:
 Only the steps after the warm-up (``--warm`` s, when the network has filled) are
 timed: the wall-clock of ``simulationStep`` plus, for the plugin, ``listener.step``.
 Within each plugin run the listener's time and SUMO's step time are also summed
-separately, step by step, which gives a second overhead estimate that load changes
-between runs cannot bias (the two alternate every step).
-The minimum over the rounds is reported (the machine is shared; the minimum is the
-least disturbed run) together with the ratios to ``plain``, for wall-clock and for the
-process CPU time (less disturbed by other processes on a shared machine). The grid is
+separately, step by step, which gives an overhead estimate that load changes between
+runs cannot bias (the two alternate every step), and SUMO's own step time in the plugin
+runs, against the plain runs (what the listener costs SUMO through the caches).
+Reported: the minimum over the rounds (the least disturbed run) with the ratios to
+``plain``, for wall-clock and for the process CPU time, and the ratio of the runs of
+each round (run within a minute of each other) with their median and quartiles: on a
+shared host whose speed drifts, many rounds and the median are the steadier estimate.
+The process keeps freed heap memory (:func:`plugin.perf.keep_freed_memory`), as
+``roadload run`` does, for all three kinds. The grid is
 ``netgenerate --grid`` 12×12 with 200 m blocks and two lanes per direction, with
 ``randomTrips.py`` demand of one electric vehicle (emission class Energy) every 0.25 s;
 the city is one of the OSM networks shipped with SUMO (``tools/game/DRT/osm.net.xml``,
@@ -209,10 +213,13 @@ def compare(net, trips, vt, end, warm, rounds, label):
     print(f"  SUMO's own step time in the plugin runs, best {min(sumo_in_plugin):.2f} s, against "
           f"the best plain run: {100 * (min(sumo_in_plugin) / best['plain'] - 1):+.1f} % "
           f"(the listener's effect on SUMO's step, e.g. through the caches)")
-    med = np.median(np.array(per_round), axis=0)
+    pr = np.array(per_round)
+    med = np.median(pr, axis=0)
+    q1, q3 = np.percentile(pr[:, 0], [25, 75])
     print("  per round (the three runs within a minute or so), wall-clock against plain: plugin "
           f"{', '.join(f'{100 * (a - 1):+.1f} %' for a, _ in per_round)}; median "
-          f"{100 * (med[0] - 1):+.1f} %; SUMO battery device median {100 * (med[1] - 1):+.1f} %")
+          f"{100 * (med[0] - 1):+.1f} % (quartiles {100 * (q1 - 1):+.1f} … {100 * (q3 - 1):+.1f} %); "
+          f"SUMO battery device median {100 * (med[1] - 1):+.1f} %")
     for name, b in (("wall-clock", best), ("CPU time", best_cpu)):
         print(f"  {name}: plugin overhead {100 * (b['plugin'] / b['plain'] - 1):+.1f} %, "
               f"SUMO battery device {100 * (b['battery'] / b['plain'] - 1):+.1f} %")
