@@ -36,7 +36,16 @@ _FRONT = DRIVE_CODES["front"]
 _ALL = DRIVE_CODES["all"]
 _HALF_PI = np.pi / 2
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
+_JIT = dict(nogil=True, error_model="numpy")
+
+
+def _jit(fn):
+    """numba's ``njit``, its machine code cached beside this file (or in numba's
+    user-wide cache directory); where neither can be written, compiled in each process."""
+    try:
+        return njit(cache=True, **_JIT)(fn)
+    except RuntimeError:  # numba: "cannot cache function ...: no locator available"
+        return njit(cache=False, **_JIT)(fn)
 
 # columns of plugin.accounting.SlotTable's per-slot rows (compile-time constants)
 (_BATTERY, _TRACTION, _REGEN, _AUX, _FRICTION, _WHEEL, _ROLL, _GRADE, _AERO, _INERTIA,
@@ -91,7 +100,7 @@ def piece_rows(lanes) -> np.ndarray:
     return np.ascontiguousarray(np.column_stack([table, station]).reshape(len(station), 8))
 
 
-@njit(**_JIT)
+@_jit
 def _road_at(c, pos, lanes, pieces):
     """(sin θ, cos θ, κ, z) at lane code ``c``, lane position ``pos``
     (:meth:`elevation.lane_index.LaneIndex.lookup` for one vehicle; unknown lane:
@@ -121,14 +130,14 @@ def _road_at(c, pos, lanes, pieces):
     return pieces[j, 1], pieces[j, 2], kappa, z
 
 
-@njit(**_JIT)
+@_jit
 def elevations(code, pos, lanes, pieces, out):
     """Road elevation at each (lane code, lane position) into ``out`` (NaN: unknown). [m]"""
     for i in range(code.shape[0]):
         out[i] = _road_at(code[i], pos[i], lanes, pieces)[3]
 
 
-@njit(**_JIT)
+@_jit
 def step_account(
         # the step
         dt, time_s, speed, accel, last_speed, accel_from_speed, code, pos, slots, vtype,
@@ -305,7 +314,7 @@ def step_account(
     return n_hits
 
 
-@njit(**_JIT)
+@_jit
 def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
                       first_check, every, traced, have_traced, out, out_check):
     """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
@@ -350,7 +359,7 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
     return k, k_check, n_moved
 
 
-@njit(**_JIT)
+@_jit
 def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, lane_end):
     """``a[holes] = a[src]`` for each column of the listener's compute set (one pass
     instead of one NumPy call per column)."""
@@ -365,7 +374,7 @@ def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, 
         lane_end[h] = lane_end[j]
 
 
-@njit(**_JIT)
+@_jit
 def strays(idx, read_pos, pos, tol, out):
     """Of the vehicles ``idx``, those whose read position differs from the advanced one
     ``pos[idx]`` by more than ``tol`` (into ``out``; returns how many). [m]"""
@@ -377,7 +386,7 @@ def strays(idx, read_pos, pos, tol, out):
     return k
 
 
-@njit(**_JIT)
+@_jit
 def check_rereads(idx, code, pos, lane_end, read_code, read_pos, code_edge, end_by_code,
                   margin, tol):
     """Store the lanes and positions re-read for the vehicles ``idx`` if they are what

@@ -836,8 +836,14 @@ class RoadLoadListener(EnergyBook):
         self._next_lane = self._predictable_successors(lanes, edge, length)
         self.fused = bool(fused)
         if self.fused:
-            self._load_kernels()
-            self._cs.kernels = self._kernels
+            try:
+                self._load_kernels()
+            except ImportError as exc:  # numba missing or broken on this platform
+                log.warning("the compiled step is not available (%s): running the NumPy "
+                            "step, which gives the same results more slowly", exc)
+                self.fused = False
+            else:
+                self._cs.kernels = self._kernels
 
     @staticmethod
     def _predictable_successors(lanes, edge, length) -> np.ndarray:

@@ -296,3 +296,25 @@ def test_tracked_lanes_and_positions_are_sumos():
     assert lis.lane_reads == "on-change" and checked[0] > 20_000
     assert wrong == []
     assert lis.lane_predictions > 100  # the check covered junction lanes left without a read
+
+
+@pytest.mark.sumo
+def test_without_numba_the_listener_runs_the_numpy_step(tmp_path, monkeypatch, caplog):
+    """numba missing (or broken): one warning, and the NumPy step gives the same totals."""
+    import sys
+
+    from plugin.runner import RunOptions, run
+    from sumo_builders import hill_scenario
+
+    cfg = hill_scenario(tmp_path)
+    ref = run(RunOptions(config=cfg, surfaces=False, progress=False))
+    import plugin
+
+    monkeypatch.setitem(sys.modules, "plugin.fused", None)  # the import fails
+    monkeypatch.delattr(plugin, "fused")
+    res = run(RunOptions(config=cfg, surfaces=False, progress=False))
+    assert not res.listener.fused and ref.listener.fused
+    assert "the compiled step is not available" in caplog.text
+    (_, a), (_, b) = ref.listener.vehicle_totals(), res.listener.vehicle_totals()
+    for k in a:
+        assert_allclose(b[k], a[k], rtol=1e-9, atol=1e-9, err_msg=k)
