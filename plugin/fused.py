@@ -11,16 +11,19 @@ This module does the same work in one pass over the vehicles, compiled with numb
   15–30 as corrected by MODEL-NOTES), traction and slip (eqs 1, 27, 30), the battery
   power, the per-vehicle and per-edge accumulators and the state of charge with the
   depletion record, exactly as the NumPy functions define them;
-- :func:`advance_positions` and :func:`check_rereads` — the lane-position bookkeeping of
-  ``lane_reads="on-change"`` (:class:`plugin.listener.RoadLoadListener`).
+- :func:`advance_positions`, :func:`strays` and :func:`check_rereads` — the
+  lane-position bookkeeping of ``lane_reads="on-change"``
+  (:class:`plugin.listener.RoadLoadListener`);
+- :func:`elevations` (the road's z where vehicles join) and :func:`move_rows` (the
+  compute set's holes filled).
 
 The NumPy functions stay the definition: the tests hold these loops equal to them
 (tests/test_fused.py, to rounding), and :class:`plugin.listener.EnergyBook` (the FCD
 path) uses them. The loops follow the same order of floating-point operations.
 
 No simulator here; numba compiles each function on its first call and caches the
-machine code next to this file (``cache=True``), so only the first run on a machine
-pays the compilation (a few seconds).
+machine code next to this file (or in numba's user-wide cache), so only the first run
+after an installation pays the compilation (a few seconds).
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ def _jit(fn):
         return njit(cache=True, **_JIT)(fn)
     except RuntimeError:  # numba: "cannot cache function ...: no locator available"
         return njit(cache=False, **_JIT)(fn)
+
 
 # columns of plugin.accounting.SlotTable's per-slot rows (compile-time constants)
 (_BATTERY, _TRACTION, _REGEN, _AUX, _FRICTION, _WHEEL, _ROLL, _GRADE, _AERO, _INERTIA,
@@ -79,7 +83,7 @@ LANE_COLUMNS = ("geometry_factor", "shape_length_m", "lane_base_m", "first_point
 
 
 def lane_rows(lanes, edge_code, internal, rolling_factor=None) -> np.ndarray:
-    """Everything the loop needs of a lane, one row of 8 numbers (one cache line) per
+    """Everything the loop needs of a lane, one row of 8 numbers (64 bytes) per
     lane code, in :data:`LANE_COLUMNS` order: the lane index's geometry factor, shape
     length [m], base station of its flattened stations [m], its first and end point in
     the point arrays, the accounting edge code, whether it is a junction lane, and the
@@ -93,8 +97,8 @@ def lane_rows(lanes, edge_code, internal, rolling_factor=None) -> np.ndarray:
 
 
 def piece_rows(lanes) -> np.ndarray:
-    """The lane index's piece table with the flattened station as an 8th column (one
-    cache line per piece): θ, sin θ, cos θ, κ at the start [1/m], dκ/ds [1/m²], start
+    """The lane index's piece table with the flattened station as an 8th column (64
+    bytes per piece): θ, sin θ, cos θ, κ at the start [1/m], dκ/ds [1/m²], start
     station [m], start elevation [m], flattened station [m]."""
     _, _, _, _, station, _, table = lanes.kernel_arrays()
     return np.ascontiguousarray(np.column_stack([table, station]).reshape(len(station), 8))
