@@ -36,8 +36,8 @@ TYPES = {
 
 
 def lanes() -> LaneIndex:
-    """Five lanes: a two-lane edge whose lanes differ in length, a crest, a junction
-    lane, a dip with a shape longer than the lane's length, and a flat lane."""
+    """Six lanes on five edges: a two-lane edge whose lanes differ in length, a crest, a
+    junction lane, a dip with a shape longer than the lane's length, and a flat lane."""
     x = np.linspace(0.0, 200.0, 9)
     crest = np.column_stack([x, np.zeros_like(x), 8.0 * np.sin(np.pi * x / 200.0)])
     dip = np.column_stack([x, np.full_like(x, 50.0), -6.0 * np.sin(np.pi * x / 200.0)])
