@@ -3,7 +3,7 @@
 Usage::
 
     python bench/bench_plugin.py grid  [--rounds 3] [--end 600] [--warm 300] [--hills]
-    python bench/bench_plugin.py city  [--net DRT|A10KW|FILE] [--rounds 3]
+    python bench/bench_plugin.py city  [--net DRT|A10KW|FILE] [--rounds 3] [--fresh]
     python bench/bench_plugin.py reads          # getters vs subscriptions vs context
     python bench/bench_plugin.py memory [--end 3600]
 
@@ -177,10 +177,22 @@ def one_run(kind, net, trips, vt, end, warm, lanes=None):
     return timed, cpu, steps, vehicles
 
 
-def compare(net, trips, vt, end, warm, rounds, label):
+def fresh_run(kind, net, trips, vt, end, warm):
+    """:func:`one_run` in a new Python process (no heap or cache state from earlier runs)."""
+    import json
+
+    out = subprocess.run([sys.executable, __file__, "_run", kind, str(net), str(trips),
+                          str(vt), str(end), str(warm)], check=True, capture_output=True,
+                         text=True).stdout.strip().splitlines()[-1]
+    r = json.loads(out)
+    one_run.in_listener = r["in_listener"]
+    return r["timed"], r["cpu"], r["steps"], r["vehicles"]
+
+
+def compare(net, trips, vt, end, warm, rounds, label, fresh=False):
     from elevation.lane_index import LaneIndex
 
-    lanes = LaneIndex.from_net(net)
+    lanes = None if fresh else LaneIndex.from_net(net)
     kinds = ["plain", "plugin", "battery"]
     best = {k: float("inf") for k in kinds}
     best_cpu = {k: float("inf") for k in kinds}
@@ -193,7 +205,10 @@ def compare(net, trips, vt, end, warm, rounds, label):
         this = {}
         for k in order:
             gc.collect()
-            t, c, n, veh = one_run(k, net, trips, vt, end, warm, lanes)
+            if fresh:
+                t, c, n, veh = fresh_run(k, net, trips, vt, end, warm)
+            else:
+                t, c, n, veh = one_run(k, net, trips, vt, end, warm, lanes)
             if k == "plugin":
                 within.append(one_run.in_listener / (t - one_run.in_listener))
                 sumo_in_plugin.append(t - one_run.in_listener)
@@ -311,12 +326,26 @@ def main(argv=None):
     # as `roadload run` and plugin.runner.run do, for all three kinds alike
     keep_freed_memory()
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    if argv is None and len(sys.argv) > 1 and sys.argv[1] == "_run":  # fresh_run's child
+        import json
+
+        from elevation.lane_index import LaneIndex
+
+        kind, net, trips, vt, end, warm = sys.argv[2:8]
+        lanes = LaneIndex.from_net(net) if kind == "plugin" else None
+        t, c, n, veh = one_run(kind, net, trips, vt, float(end), float(warm), lanes)
+        print(json.dumps({"timed": t, "cpu": c, "steps": n, "vehicles": veh,
+                          "in_listener": one_run.in_listener}))
+        return
     ap.add_argument("what", choices=("grid", "city", "reads", "memory"))
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--end", type=float, default=None)
     ap.add_argument("--warm", type=float, default=300.0)
     ap.add_argument("--period", type=float, default=None, help="randomTrips period [s]")
     ap.add_argument("--net", default="DRT", help="city: DRT, A10KW or a .net.xml")
+    ap.add_argument("--fresh", action="store_true",
+                    help="each run in a new Python process (a check on the one-process "
+                         "method: no heap or cache state carried from run to run)")
     ap.add_argument("--hills", action="store_true",
                     help="grid: give the nodes rolling hills (±12 m), so the lane index "
                          "is queried (on a network without elevation it is skipped)")
@@ -325,7 +354,7 @@ def main(argv=None):
         end = o.end or 900.0
         net, trips, vt = build_city(WORK / f"city-{Path(o.net).stem}", o.net,
                                     o.period or 0.4, end)
-        compare(net, trips, vt, end, o.warm, o.rounds, f"city ({o.net})")
+        compare(net, trips, vt, end, o.warm, o.rounds, f"city ({o.net})", o.fresh)
         return
     end = o.end or (3600.0 if o.what == "memory" else 600.0)
     # memory: a demand the grid carries without filling up, so the number of vehicles
@@ -336,7 +365,7 @@ def main(argv=None):
         net = add_hills(net, WORK / "grid" / "hilly.net.xml")
     if o.what == "grid":
         compare(net, trips, vt, end, o.warm, o.rounds,
-                "grid 12x12" + (" with hills" if o.hills else ""))
+                "grid 12x12" + (" with hills" if o.hills else ""), o.fresh)
     elif o.what == "reads":
         reads(net, trips, vt, end)
     else:
