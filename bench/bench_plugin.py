@@ -3,7 +3,8 @@
 Usage::
 
     python bench/bench_plugin.py grid  [--rounds 3] [--end 600] [--warm 300] [--hills]
-    python bench/bench_plugin.py city  [--net DRT|A10KW|FILE] [--rounds 3] [--fresh]
+                                       [--fresh | --paired]
+    python bench/bench_plugin.py city  [--net DRT|A10KW|FILE] [--rounds 3] [--fresh | --paired]
     python bench/bench_plugin.py reads          # getters vs subscriptions vs context
     python bench/bench_plugin.py memory [--end 3600]
 
@@ -189,6 +190,46 @@ def fresh_run(kind, net, trips, vt, end, warm):
     return r["timed"], r["cpu"], r["steps"], r["vehicles"]
 
 
+def paired(net, trips, vt, end, warm, rounds, label):
+    """Plain and plugin run at the same time, each in a new process on its own core.
+
+    Both then see the same host at the same moment, so a shared host's drift cancels in
+    their ratio; each process has its own core and L2 cache, so the listener's effect on
+    SUMO's step stays in the plugin process. The two start in turn each round.
+    """
+    import json
+
+    def start(kind):
+        return subprocess.Popen([sys.executable, __file__, "_run", kind, str(net), str(trips),
+                                 str(vt), str(end), str(warm)], stdout=subprocess.PIPE,
+                                text=True)
+
+    total, sumo, share = [], [], []
+    for r in range(rounds):
+        order = ("plain", "plugin") if r % 2 == 0 else ("plugin", "plain")
+        procs = {k: start(k) for k in order}
+        res = {}
+        for k, p in procs.items():
+            out, _ = p.communicate()
+            if p.returncode:
+                raise SystemExit(f"{k} run failed")
+            res[k] = json.loads(out.strip().splitlines()[-1])
+        a, b = res["plain"], res["plugin"]
+        total.append(b["timed"] / a["timed"])
+        sumo.append((b["timed"] - b["in_listener"]) / a["timed"])
+        share.append(b["in_listener"] / (b["timed"] - b["in_listener"]))
+        print(f"  round {r + 1}: plain {1e3 * a['timed'] / a['steps']:.2f} ms/step, plugin "
+              f"{1e3 * b['timed'] / b['steps']:.2f} ms/step: {100 * (total[-1] - 1):+.1f} % "
+              f"(SUMO's own step {100 * (sumo[-1] - 1):+.1f} %, listener "
+              f"{100 * share[-1]:+.1f} % of it)", flush=True)
+    q = lambda x: np.percentile(x, [25, 50, 75])  # noqa: E731
+    t, su = q(total), q(sumo)
+    print(f"{label}, paired runs ({rounds}): the plugin adds {100 * (t[1] - 1):+.1f} % "
+          f"(quartiles {100 * (t[0] - 1):+.1f} … {100 * (t[2] - 1):+.1f} %); SUMO's own step "
+          f"{100 * (su[1] - 1):+.1f} %; the listener {100 * np.median(share):+.1f} % of "
+          "SUMO's step")
+
+
 def compare(net, trips, vt, end, warm, rounds, label, fresh=False):
     from elevation.lane_index import LaneIndex
 
@@ -343,6 +384,9 @@ def main(argv=None):
     ap.add_argument("--warm", type=float, default=300.0)
     ap.add_argument("--period", type=float, default=None, help="randomTrips period [s]")
     ap.add_argument("--net", default="DRT", help="city: DRT, A10KW or a .net.xml")
+    ap.add_argument("--paired", action="store_true",
+                    help="plain and plugin at the same time in two new processes (one "
+                         "per core), which cancels a shared host's drift")
     ap.add_argument("--fresh", action="store_true",
                     help="each run in a new Python process (a check on the one-process "
                          "method: no heap or cache state carried from run to run)")
@@ -354,7 +398,10 @@ def main(argv=None):
         end = o.end or 900.0
         net, trips, vt = build_city(WORK / f"city-{Path(o.net).stem}", o.net,
                                     o.period or 0.4, end)
-        compare(net, trips, vt, end, o.warm, o.rounds, f"city ({o.net})", o.fresh)
+        if o.paired:
+            paired(net, trips, vt, end, o.warm, o.rounds, f"city ({o.net})")
+        else:
+            compare(net, trips, vt, end, o.warm, o.rounds, f"city ({o.net})", o.fresh)
         return
     end = o.end or (3600.0 if o.what == "memory" else 600.0)
     # memory: a demand the grid carries without filling up, so the number of vehicles
@@ -364,8 +411,11 @@ def main(argv=None):
     if o.hills:
         net = add_hills(net, WORK / "grid" / "hilly.net.xml")
     if o.what == "grid":
-        compare(net, trips, vt, end, o.warm, o.rounds,
-                "grid 12x12" + (" with hills" if o.hills else ""), o.fresh)
+        label = "grid 12x12" + (" with hills" if o.hills else "")
+        if o.paired:
+            paired(net, trips, vt, end, o.warm, o.rounds, label)
+        else:
+            compare(net, trips, vt, end, o.warm, o.rounds, label, o.fresh)
     elif o.what == "reads":
         reads(net, trips, vt, end)
     else:
