@@ -33,6 +33,31 @@ def fcd_rows(path):
     return rows
 
 
+def listener_run(cfg, *, attach=False, from_files=True):
+    """Run ``cfg`` with a RoadLoadListener built by hand (not plugin.runner.run): stepped
+    by this loop, or called by SUMO itself (``attach``); vTypes from the configuration's
+    files or, with ``from_files=False``, read from the simulation. Returns (listener,
+    vType catalog)."""
+    files, catalog, lanes, factors = prepare(RunOptions(config=cfg))
+    conn = adapter.start(sumo_arguments(files, RunOptions()))
+    try:
+        if from_files:
+            catalog.conn = conn
+        else:
+            catalog = VTypeCatalog([], conn=conn)
+        lis = RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
+        if attach:
+            adapter.attach_listener(conn, lis)
+        while conn.running():
+            conn.step()
+            if not attach:
+                lis.step()
+        lis.finish()
+    finally:
+        conn.close()
+    return lis, catalog
+
+
 def test_a_teleport_jump_is_not_driving(tmp_path):
     extra = """    <vehicle id="blocker" type="ev" route="r" depart="0" departSpeed="0">
         <stop lane="AB_0" endPos="200" duration="100"/>
@@ -145,17 +170,7 @@ def test_as_a_sumo_step_listener(tmp_path):
     """attach_listener: SUMO itself calls step() at the end of each simulationStep."""
     cfg = hill_scenario(tmp_path, n_cars=3)
     direct = totals(run(RunOptions(config=cfg)))
-    files, catalog, lanes, factors = prepare(RunOptions(config=cfg))
-    conn = adapter.start(sumo_arguments(files, RunOptions()))
-    try:
-        catalog.conn = conn
-        lis = RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
-        adapter.attach_listener(conn, lis)
-        while conn.running():
-            conn.step()
-        lis.finish()
-    finally:
-        conn.close()
+    lis, _ = listener_run(cfg, attach=True)
     meta, tot = lis.vehicle_totals()
     for i, m in enumerate(meta):
         assert_allclose(tot["battery_j"][i], direct[m["vehicle_id"]]["battery_j"], rtol=1e-12)
@@ -225,17 +240,7 @@ def test_vtypes_read_from_the_simulation_match_the_files(tmp_path):
     """A vType no file defines is read from SUMO (vehicletype.getParameter/getMass)."""
     cfg = hill_scenario(tmp_path, n_cars=3)
     from_files = totals(run(RunOptions(config=cfg)))
-    files, _, lanes, factors = prepare(RunOptions(config=cfg))
-    conn = adapter.start(sumo_arguments(files, RunOptions()))
-    try:
-        catalog = VTypeCatalog([], conn=conn)          # no files: everything from SUMO
-        lis = RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
-        while conn.running():
-            conn.step()
-            lis.step()
-        lis.finish()
-    finally:
-        conn.close()
+    lis, catalog = listener_run(cfg, from_files=False)  # no files: everything from SUMO
     assert catalog("ice") == (None, "not electric")
     params, _ = catalog("ev")
     assert params.mass_kg == 1500.0 and params.aux_power_w == 200.0
