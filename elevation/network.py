@@ -461,7 +461,34 @@ def _to_plain(net_file: Path, tmp: Path, max_segment_m: float | None) -> _Plain:
     if max_segment_m:
         args += ["--geometry.max-segment-length", repr(float(max_segment_m))]
     run_netconvert(args, where=str(net_file))
+    _keep_lanes_as_they_are(Path(f"{prefix}.typ.xml"))
     return _Plain(tmp, prefix, ET.parse(f"{prefix}.nod.xml"), ET.parse(f"{prefix}.edg.xml"))
+
+
+#: Attributes of an edge type that make netconvert add lanes to every edge of the type.
+_LANE_ADDING_TYPE_ATTRS = ("sidewalkWidth", "bikeLaneWidth")
+
+
+def _keep_lanes_as_they_are(types_file: Path) -> None:
+    """Drop the sidewalk and bike-lane widths from the plain types.
+
+    The plain edges list every lane the network has, sidewalks and bike lanes included.
+    A type's ``sidewalkWidth`` (an OSM import records the typemap's, also for streets
+    that got no sidewalk) would make the rebuild add a sidewalk to every edge of that
+    type: on SUMO's Berlin network (tools/game/DRT) 28 new lanes that move the road lane
+    to index 1 and leave trips without a route.
+    """
+    if not types_file.is_file():
+        return
+    tree = ET.parse(types_file)
+    changed = False
+    for t in tree.getroot().iter("type"):
+        for attr in _LANE_ADDING_TYPE_ATTRS:
+            if attr in t.attrib:
+                del t.attrib[attr]
+                changed = True
+    if changed:
+        tree.write(types_file, encoding="UTF-8", xml_declaration=True)
 
 
 def _parse_shape(s: str) -> np.ndarray:

@@ -306,3 +306,39 @@ def test_network_without_geo_reference_in_the_dems_coordinates(tmp_path, caplog)
     assert_allclose(xyz[valid, 2], 60.0 + 0.02 * (x_world[valid] - x0), atol=2e-4)
     assert np.all(np.isfinite(xyz[:, 2]))
     assert np.all(np.abs(xyz[~valid, 2] - (60.0 + 0.02 * (x_world[~valid] - x0))) < 0.1)
+
+
+@pytest.mark.sumo
+def test_a_real_osm_network_keeps_its_lanes_and_routes(tmp_path):
+    """SUMO's Berlin network (an OSM import, tools/game/DRT) under a DEM: every road edge
+    keeps its lanes and their permissions for road vehicles, and a trip that had a route
+    still has one. (Its edge types record the typemap's sidewalk width, also for streets
+    that got no sidewalk; rebuilt with them, netconvert added 28 sidewalks and left the
+    trip without a route.)"""
+    from plugin.sumo_tools import sumo_home
+
+    net_file = sumo_home() / "tools" / "game" / "DRT" / "osm.net.xml"
+    net = sumolib.net.readNet(str(net_file))
+    (x0, y0), (x1, y1) = net.getBBoxXY()
+    lon0, lat0 = net.convertXY2LonLat(x0, y0)
+    lon1, lat1 = net.convertXY2LonLat(x1, y1)
+    lons = np.arange(lon0 - 0.01, lon1 + 0.01, 0.0005)
+    lats = np.arange(lat1 + 0.01, lat0 - 0.01, -0.0005)
+    lo, la = np.meshgrid(lons, lats)
+    dem_file = tmp_path / "hills.tif"
+    write_geotiff(dem_file, 35 + 15 * np.sin((lo - lon0) * 300) * np.cos((la - lat0) * 250),
+                  lons[0] - 0.00025, lats[0] + 0.00025, 0.0005, 0.0005)
+    out = tmp_path / "berlin_z.net.xml"
+    report = apply_dem(net_file, dem_file, out)
+    assert report.has_elevation and 20.0 < report.z_min_m < report.z_max_m < 50.0
+    new = sumolib.net.readNet(str(out))
+    road = ("passenger", "bus", "truck", "bicycle", "pedestrian", "delivery")
+    for edge in net.getEdges(withInternal=False):
+        lanes, new_lanes = edge.getLanes(), new.getEdge(edge.getID()).getLanes()
+        assert len(new_lanes) == len(lanes), edge.getID()
+        for a, b in zip(lanes, new_lanes):
+            assert [a.allows(c) for c in road] == [b.allows(c) for c in road], a.getID()
+    for n in (net, new):
+        path, cost = n.getShortestPath(n.getEdge("-142575659#1"), n.getEdge("318210394#1"),
+                                       vClass="passenger")
+        assert path and math.isfinite(cost)
