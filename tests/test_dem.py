@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import subprocess
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -319,9 +320,11 @@ def test_a_real_osm_network_keeps_its_lanes_and_routes(tmp_path):
 
     net_file = sumo_home() / "tools" / "game" / "DRT" / "osm.net.xml"
     net = sumolib.net.readNet(str(net_file))
-    (x0, y0), (x1, y1) = net.getBBoxXY()
-    lon0, lat0 = net.convertXY2LonLat(x0, y0)
-    lon1, lat1 = net.convertXY2LonLat(x1, y1)
+    # the network's lon/lat bounds as the file records them (no pyproj needed)
+    for _, el in ET.iterparse(net_file):
+        if el.tag == "location":
+            lon0, lat0, lon1, lat1 = map(float, el.get("origBoundary").split(","))
+            break
     lons = np.arange(lon0 - 0.01, lon1 + 0.01, 0.0005)
     lats = np.arange(lat1 + 0.01, lat0 - 0.01, -0.0005)
     lo, la = np.meshgrid(lons, lats)
