@@ -361,18 +361,28 @@ class StateReader:
             # libsumo's Python getters are one-line wrappers around these SWIG functions;
             # calling them directly saves about 40 % of the read time per vehicle
             self._get = tuple(getattr(raw, n) for n in names)
+        sim = conn.api.simulation
+        self._events = (sim.getDepartedIDList, sim.getArrivedIDList,
+                        sim.getStartingTeleportIDList, sim.getEndingTeleportIDList)
+        self._info = (v.getTypeID, v.getRouteID, v.getRoute)
+        ev_names = ("simulation_getDepartedIDList", "simulation_getArrivedIDList",
+                    "simulation_getStartingTeleportIDList", "simulation_getEndingTeleportIDList")
+        info_names = ("vehicle_getTypeID", "vehicle_getRouteID", "vehicle_getRoute")
+        if raw is not None and all(hasattr(raw, n) for n in ev_names + info_names):
+            self._events = tuple(getattr(raw, n) for n in ev_names)
+            self._info = tuple(getattr(raw, n) for n in info_names)
 
     def events(self) -> StepEvents:
-        sim = self.conn.api.simulation
-        return StepEvents(sim.getDepartedIDList(), sim.getArrivedIDList(),
-                          sim.getStartingTeleportIDList(), sim.getEndingTeleportIDList())
+        dep, arr, t_start, t_end = self._events
+        return StepEvents(dep(), arr(), t_start(), t_end())
 
     def depart_info(self, ids) -> DepartInfo:
-        v = self.conn.api.vehicle
-        types = [v.getTypeID(i) for i in ids]
-        routes = [v.getRouteID(i) for i in ids]
-        edges = [v.getRoute(i) for i in ids]
+        type_id, route_id, route = self._info
+        types = list(map(type_id, ids))
+        routes = list(map(route_id, ids))
+        edges = list(map(route, ids))
         if self.mode == "subscriptions":
+            v = self.conn.api.vehicle
             for i in ids:
                 v.subscribe(i, self._vars)
         return DepartInfo(types, routes, [e[0] if e else "" for e in edges],
