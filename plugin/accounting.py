@@ -123,11 +123,23 @@ class SlotTable:
         numpy.ndarray of int
             The slots, in the order of the vehicles.
         """
+        slots = np.array(self.take(n), dtype=np.int64)
+        self.reset(slots, capacity_wh, initial_charge_wh)
+        return slots
+
+    def take(self, n: int) -> list[int]:
+        """Allocate ``n`` free slots (growing the table if needed) without resetting
+        them (:meth:`reset` does; :meth:`open` does both)."""
         while len(self._free) < n:
             self._grow(self.capacity * 2)
         free = self._free
-        slots = np.array(free[len(free) - n:][::-1], dtype=np.int64)
+        slots = free[len(free) - n:][::-1]
         del free[len(free) - n:]
+        return slots
+
+    def reset(self, slots, capacity_wh, initial_charge_wh) -> None:
+        """Make ``slots`` fresh, active slots with the given battery (capacity and
+        charge at departure per slot). [Wh]"""
         self.floats[slots] = self._FLOAT_FRESH
         self.ints[slots] = self._INT_FRESH
         self.active[slots] = True
@@ -135,7 +147,6 @@ class SlotTable:
         self.capacity_wh[slots] = capacity_wh
         self.initial_charge_wh[slots] = initial_charge_wh
         self.charge_wh[slots] = initial_charge_wh
-        return slots
 
     def close(self, slots) -> dict:
         """Free ``slots`` and return their totals (a dict of arrays, one entry per slot)."""

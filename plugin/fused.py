@@ -14,8 +14,9 @@ This module does the same work in one pass over the vehicles, compiled with numb
 - :func:`advance_positions`, :func:`strays` and :func:`check_rereads` — the
   lane-position bookkeeping of ``lane_reads="on-change"``
   (:class:`plugin.listener.RoadLoadListener`);
-- :func:`elevations` (the road's z where vehicles join) and :func:`move_rows` (the
-  compute set's holes filled).
+- :func:`open_join` (departed vehicles' slots reset and appended to the compute
+  set), :func:`elevations` (the road's z where vehicles join) and :func:`move_rows`
+  (the compute set's holes filled).
 
 The NumPy functions stay the definition: the tests hold these loops equal to them
 (tests/test_fused.py, to rounding), and :class:`plugin.listener.EnergyBook` (the FCD
@@ -53,11 +54,12 @@ def _jit(fn):
 
 # columns of plugin.accounting.SlotTable's per-slot rows (compile-time constants)
 (_BATTERY, _TRACTION, _REGEN, _AUX, _FRICTION, _WHEEL, _ROLL, _GRADE, _AERO, _INERTIA,
- _DISTANCE, _DRIVING, _CHARGE, _CAPACITY, _DEPL_TIME, _DEPL_POS, _Z_PREV) = (
+ _DISTANCE, _DRIVING, _CHARGE, _CAPACITY, _INITIAL, _DEPL_TIME, _DEPL_POS, _Z_PREV) = (
     FLOAT_COLUMNS.index(c) for c in (
         "battery_j", "traction_j", "regen_j", "aux_j", "friction_brake_j", "wheel_j",
         "roll_j", "grade_j", "aero_j", "inertia_j", "distance_m", "driving_s",
-        "charge_wh", "capacity_wh", "depleted_time_s", "depleted_pos_m", "z_prev_m"))
+        "charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
+        "depleted_pos_m", "z_prev_m"))
 _STEPS, _SLIPS, _DEPL_EDGE, _EDGE = (INT_COLUMNS.index(c) for c in (
     "steps", "slip_steps", "depleted_edge", "edge"))
 assert EdgeTable.COLUMNS == ("battery_j", "wheel_j", "distance_m", "time_s")
@@ -376,6 +378,44 @@ def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, 
         lane_code[h] = lane_code[j]
         lane_pos[h] = lane_pos[j]
         lane_end[h] = lane_end[j]
+
+
+@_jit
+def open_join(slots, tix, speed, code, pos, traced, n0,
+              sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type,
+              cs_slot, cs_vtype, cs_last, cs_traced, cs_code, cs_pos, cs_end, end_by_code,
+              seen, lanes, pieces):
+    """Departed vehicles, in one pass: each slot's rows made fresh with its vType's
+    battery (:meth:`plugin.accounting.SlotTable.reset`), the vehicle appended to the
+    listener's compute set at ``n0`` on (``_ComputeSet.add``: slot, vType, speed, trace
+    flag, lane code, lane position and the position from which its lane is read again,
+    ``end_by_code[code]``) and, with ``seen``, the road's elevation under it kept as
+    the start of its first counted climb (:meth:`plugin.listener.EnergyBook.seen_at`).
+    Battery [Wh], speeds [m/s], lane positions [m]."""
+    for k in range(slots.shape[0]):
+        s = slots[k]
+        t = tix[k]
+        for c in range(sf.shape[1]):
+            sf[s, c] = fresh_f[c]
+        for c in range(si.shape[1]):
+            si[s, c] = fresh_i[c]
+        active[s] = True
+        depleted[s] = False
+        sf[s, _CAPACITY] = capacity_wh[t]
+        sf[s, _INITIAL] = initial_wh[t]
+        sf[s, _CHARGE] = initial_wh[t]
+        slot_type[s] = t
+        j = n0 + k
+        c = code[k]
+        cs_slot[j] = s
+        cs_vtype[j] = t
+        cs_last[j] = speed[k]
+        cs_traced[j] = traced[k]
+        cs_code[j] = c
+        cs_pos[j] = pos[k]
+        cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
+        if seen:
+            sf[s, _Z_PREV] = _road_at(c, pos[k], lanes, pieces)[3]
 
 
 @_jit

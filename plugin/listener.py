@@ -223,6 +223,20 @@ class EnergyBook:
         time_s : float
             Departure time. [s]
         """
+        admitted = self._admit(ids, type_ids, route_keys, time_s)
+        if admitted is None:
+            return
+        _, slots, tix = admitted
+        types = self._type_arrays
+        self.table.reset(slots, types.battery_capacity_wh[tix], types.initial_charge_wh[tix])
+        self._slot_type[slots] = tix
+
+    def _admit(self, ids, type_ids, route_keys, time_s: float):
+        """The bookkeeping of :meth:`depart` without the slots' rows: the vehicles of
+        known electric vTypes get a slot, their id and report metadata; the others are
+        counted as skipped. Returns None (no vehicle admitted) or (their indices in
+        ``ids``, their slots, their vType indices), the last two as int64 arrays; the
+        slots' rows are still to be reset."""
         keep, tidx = [], []
         for k, (vid, tid) in enumerate(zip(ids, type_ids)):
             ti = self._type_index(tid)
@@ -233,19 +247,16 @@ class EnergyBook:
             keep.append(k)
             tidx.append(ti)
         if not keep:
-            return
-        tix = np.asarray(tidx, dtype=np.int64)
-        types = self._type_arrays
-        slots = self.table.open(len(keep), types.battery_capacity_wh[tix],
-                                types.initial_charge_wh[tix])
+            return None
+        slots = self.table.take(len(keep))
         self._ensure_capacity()
-        self._slot_type[slots] = tix
-        for k, slot in zip(keep, slots.tolist()):
+        for k, slot in zip(keep, slots):
             vid = ids[k]
             self._slot_of[vid] = slot
             self._slot_id[slot] = vid
             self._slot_meta[slot] = {"vehicle_id": vid, "vtype": type_ids[k],
                                      "route": route_keys[k], "depart_s": time_s}
+        return keep, np.array(slots, dtype=np.int64), np.array(tidx, dtype=np.int64)
 
     def close(self, ids, time_s: float, status: str) -> None:
         """Close the slots of vehicles that left (``arrived``, ``removed``, ``running``)."""
@@ -681,9 +692,7 @@ class _ComputeSet:
         k = len(ids)
         if not k:
             return
-        while self.n + k > self.capacity:
-            self._grow(self.capacity * 2)
-        sl = slice(self.n, self.n + k)
+        sl = slice(self.reserve(k), self.n + k)
         c = self.cols
         c["slot"][sl] = slots
         c["vtype"][sl] = vtype
@@ -692,10 +701,22 @@ class _ComputeSet:
         c["lane_code"][sl] = lane_code
         c["lane_pos"][sl] = lane_pos
         c["lane_end"][sl] = lane_end
+        self.extend(ids)
+
+    def reserve(self, k: int) -> int:
+        """Room for ``k`` more vehicles; returns the row of the first (their columns are
+        filled by the caller, then :meth:`extend` adds their ids)."""
+        while self.n + k > self.capacity:
+            self._grow(self.capacity * 2)
+        return self.n
+
+    def extend(self, ids) -> None:
+        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ..."""
+        n = self.n
         for j, vid in enumerate(ids):
-            self.pos[vid] = self.n + j
+            self.pos[vid] = n + j
         self.ids.extend(ids)
-        self.n += k
+        self.n = n + len(ids)
 
     def remove(self, ids) -> None:
         gone = [i for i in map(self.pos.pop, ids, repeat(None)) if i is not None]
@@ -899,6 +920,34 @@ class RoadLoadListener(EnergyBook):
         else:
             self._cs.add(ids, slots, self._slot_type[slots], speeds, traced)
 
+    def _depart_compiled(self, ids, info, routes, time_s: float) -> None:
+        """:meth:`depart` and :meth:`_join` of departed vehicles in one compiled pass
+        (:func:`plugin.fused.open_join`): fewer array operations right after SUMO's step.
+        For vehicles that stay in the network (none inserted and gone in one step)."""
+        admitted = self._admit(ids, info.type_ids, routes, time_s)
+        if admitted is None:
+            return
+        keep, slots, tix = admitted
+        speeds = info.speeds
+        if len(keep) < len(ids):
+            ids = [ids[k] for k in keep]
+            speeds = speeds[keep]
+        lane_ids, pos = self.reader.places(ids)
+        code = self.lane_codes(lane_ids)
+        traced = np.array([v in self.trace_ids for v in ids] if self.trace_ids
+                          else [False] * len(ids), dtype=bool)
+        cs, t, types = self._cs, self.table, self._type_arrays
+        n0 = cs.reserve(len(ids))
+        c = cs.cols
+        self._kernels.open_join(
+            slots, tix, np.ascontiguousarray(speeds, dtype=float), code, pos, traced, n0,
+            t.floats, t.ints, t.active, t.depleted, t._FLOAT_FRESH, t._INT_FRESH,
+            types.battery_capacity_wh, types.initial_charge_wh, self._slot_type,
+            c["slot"], c["vtype"], c["last_speed"], c["traced"], c["lane_code"],
+            c["lane_pos"], c["lane_end"], self._lane_end, self.exact_climb and self._need_pos,
+            self._lane_rows, self._piece_rows)
+        cs.extend(ids)
+
     def seen_at(self, slots, lane_code, pos_m) -> None:
         if self.fused and self.exact_climb and len(slots):
             # the compiled loops look the elevation up at once (no batching needed)
@@ -936,13 +985,18 @@ class RoadLoadListener(EnergyBook):
             info = self.reader.depart_info(ids)
             routes = [r if r and not r.startswith("!") else f"{a}->{b}"  # a trip: its OD
                       for r, a, b in zip(info.route_ids, info.first_edges, info.last_edges)]
-            self.depart(ids, info.type_ids, routes, time_s)
+            both = []  # inserted and gone in one step
             if ev.arrived:
                 arrived = set(ev.arrived)
-                both = [v for v in ids if v in arrived]  # inserted and gone in one step
+                both = [v for v in ids if v in arrived]
+            if self.fused and not both and (self.lane_reads == "on-change" or (
+                    self.exact_climb and self._need_pos)):
+                self._depart_compiled(ids, info, routes, time_s)
+            else:
+                self.depart(ids, info.type_ids, routes, time_s)
                 if both:
                     self._close(both, time_s, "arrived")
-            self._join(ids, info.speeds)
+                self._join(ids, info.speeds)
         self.steps += 1
         for hook in self.hooks:
             hook(self, time_s)
