@@ -11,8 +11,7 @@ This module does the same work in one pass over the vehicles, compiled with numb
   15–30 as corrected by MODEL-NOTES), traction and slip (eqs 1, 27, 30), the battery
   power, the per-vehicle and per-edge accumulators and the state of charge with the
   depletion record, exactly as the NumPy functions define them;
-- :func:`advance_positions` (with the compute set's pending moves:
-  :func:`move_and_advance`), :func:`strays` and :func:`check_rereads` — the
+- :func:`advance_positions`, :func:`strays` and :func:`check_rereads` — the
   lane-position bookkeeping of ``lane_reads="on-change"``
   (:class:`plugin.listener.RoadLoadListener`);
 - :func:`open_join` (departed vehicles' slots reset and appended to the compute
@@ -417,22 +416,6 @@ def open_join(slots, tix, speed, code, pos, traced, n0,
         cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
         if seen:
             sf[s, _Z_PREV] = _road_at(c, pos[k], lanes, pieces)[3]
-
-
-@_jit
-def move_and_advance(moves, n_moves, slot, vtype, last_speed, traced_col, lane_code, lane_pos,
-                     lane_end, n, speed, dt, successor, lane_length, end_by_code, first_check,
-                     every, have_traced, out, out_check):
-    """The compute set's pending moves (``moves[0, :n_moves]`` the holes, ``moves[1]``
-    the rows moved into them, in order: :func:`move_rows`), then
-    :func:`advance_positions` over its first ``n`` rows: one call where the two were
-    two. The columns are passed whole. Returns what :func:`advance_positions` returns."""
-    if n_moves:
-        move_rows(moves[0, :n_moves], moves[1, :n_moves], slot, vtype, last_speed,
-                  traced_col, lane_code, lane_pos, lane_end)
-    return advance_positions(lane_pos[:n], speed, dt, lane_code[:n], lane_end[:n], successor,
-                             lane_length, end_by_code, first_check, every, traced_col[:n],
-                             have_traced, out, out_check)
 
 
 @_jit

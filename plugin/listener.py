@@ -675,11 +675,6 @@ class _ComputeSet:
         self.cols: dict[str, np.ndarray] = {}
         self.moved = 0  # vehicles moved into holes since the last sort()
         self.kernels = None  # plugin.fused, when the listener runs the compiled loops
-        # with defer_moves, arrivals' row moves wait here (holes, rows moved into them) for
-        # the next compiled advance (plugin.fused.move_and_advance) or any column access
-        self.defer_moves = False
-        self.moves = np.zeros((2, 256), dtype=np.int64)
-        self.n_moves = 0
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
@@ -711,7 +706,6 @@ class _ComputeSet:
     def reserve(self, k: int) -> int:
         """Room for ``k`` more vehicles; returns the row of the first (their columns are
         filled by the caller, then :meth:`extend` adds their ids)."""
-        self.flush()
         while self.n + k > self.capacity:
             self._grow(self.capacity * 2)
         return self.n
@@ -736,17 +730,12 @@ class _ComputeSet:
             holes.sort()
             tail = set(gone)
             src = [j for j in range(keep, n) if j not in tail]
-            m = self.n_moves
-            if self.defer_moves and m + len(holes) <= self.moves.shape[1]:
-                mv = self.moves  # applied in order, before any column is used
-                for h, j in zip(holes, src):
-                    mv[0, m] = h
-                    mv[1, m] = j
-                    m += 1
-                self.n_moves = m
+            h, j_ = np.array(holes, dtype=np.int64), np.array(src, dtype=np.int64)
+            if self.kernels is not None:
+                self.kernels.move_rows(h, j_, *self._arrays)
             else:
-                self.flush()
-                self._move(np.array(holes, dtype=np.int64), np.array(src, dtype=np.int64))
+                for a in self._arrays:
+                    a[h] = a[j_]
             ids = self.ids
             for h, j in zip(holes, src):
                 vid = ids[j]
@@ -756,21 +745,6 @@ class _ComputeSet:
         del self.ids[keep:]
         self.n = keep
 
-    def _move(self, holes, src) -> None:
-        """``column[holes] = column[src]`` for every column."""
-        if self.kernels is not None:
-            self.kernels.move_rows(holes, src, *self._arrays)
-        else:
-            for a in self._arrays:
-                a[holes] = a[src]
-
-    def flush(self) -> None:
-        """Apply the pending moves (see ``defer_moves``)."""
-        m = self.n_moves
-        if m:
-            self.n_moves = 0
-            self._move(self.moves[0, :m], self.moves[1, :m])
-
     def sort(self) -> None:
         """Put the vehicles in the order of their ids.
 
@@ -779,7 +753,6 @@ class _ComputeSet:
         order that swap-removes leave behind (grid, 1,265 vehicles, right after SUMO's
         step: 0.29 ms sorted, 0.31 ms in departure order, 0.37 ms shuffled).
         """
-        self.flush()
         n = self.n
         order = sorted(range(n), key=self.ids.__getitem__)
         perm = np.array(order, dtype=np.int64)
@@ -790,7 +763,6 @@ class _ComputeSet:
         self.moved = 0
 
     def col(self, name: str) -> np.ndarray:
-        self.flush()
         return self.cols[name][:self.n]
 
 
@@ -893,8 +865,6 @@ class RoadLoadListener(EnergyBook):
                 self.fused = False
             else:
                 self._cs.kernels = self._kernels
-                # arrivals' row moves are applied by the next step's compiled advance
-                self._cs.defer_moves = self.lane_reads == "on-change"
 
     @staticmethod
     def _predictable_successors(lanes, edge, length) -> np.ndarray:
@@ -1090,24 +1060,21 @@ class RoadLoadListener(EnergyBook):
         None); the lane ids are filled for traced vehicles only."""
         cs = self._cs
         n = cs.n
-        c = cs.cols  # the arrivals' moves may still be pending: applied by the kernel
-        code = c["lane_code"][:n]
-        pos = c["lane_pos"][:n]
-        end = c["lane_end"][:n]
+        code = cs.col("lane_code")
+        pos = cs.col("lane_pos")
+        end = cs.col("lane_end")
         first = (-self.steps) % LANE_CHECK_EVERY
         if self.fused:
             out = np.empty(n, dtype=np.int64)
             out_check = self._scratch(n)[1]
-            k, k_check, n_moved = self._kernels.move_and_advance(
-                cs.moves, cs.n_moves, c["slot"], c["vtype"], c["last_speed"], c["traced"],
-                c["lane_code"], c["lane_pos"], c["lane_end"], n, speed, self.dt_s,
-                self._next_lane, self._lane_length, self._lane_end, first, LANE_CHECK_EVERY,
-                traced is not None, out, out_check)
-            cs.n_moves = 0
+            k, k_check, n_moved = self._kernels.advance_positions(
+                pos, speed, self.dt_s, code, end, self._next_lane, self._lane_length,
+                self._lane_end, first, LANE_CHECK_EVERY,
+                traced if traced is not None else self._no_bool, traced is not None, out,
+                out_check)
             idx, checked = out[:k], out_check[:k_check]
             self.lane_predictions += n_moved
         else:  # the same rules as plugin.fused.advance_positions, in NumPy
-            cs.flush()
             pos += speed * self.dt_s  # SUMO's Euler update, bit for bit
             check = pos >= end
             if check.any():
@@ -1161,7 +1128,6 @@ class RoadLoadListener(EnergyBook):
                             "vehicles moved by a hook?): reading every vehicle's lane and "
                             "position from t = %.1f s on", self.time_s)
                 self.lane_reads = "always"
-                cs.defer_moves = False
                 idx = np.arange(n)
                 read_ids, read_pos = self.reader.places(ids)
                 read_code = self.lane_codes(read_ids)
