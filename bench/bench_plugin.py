@@ -7,6 +7,7 @@ Usage::
     python bench/bench_plugin.py city  [--net DRT|A10KW|FILE] [--rounds 3] [--fresh | --paired]
     python bench/bench_plugin.py reads          # getters vs subscriptions vs context
     python bench/bench_plugin.py memory [--end 3600]
+    python bench/bench_plugin.py ab {same,departures} [--hills] [--rounds 3]
 
 Method
 ------
@@ -35,6 +36,13 @@ The process keeps freed heap memory (:func:`plugin.perf.keep_freed_memory`), as
 ``randomTrips.py`` demand of one electric vehicle (emission class Energy) every 0.25 s;
 the city is one of the OSM networks shipped with SUMO (``tools/game/DRT/osm.net.xml``,
 part of Berlin, about 8,000 edges; or ``tools/game/A10KW/osm.net.xml``).
+
+``ab`` compares two variants of the listener that leave the same state, alternating
+step by step within each run (blocks of A B B A or B A A B), so that the host's drift cancels (the
+run-against-run method cannot resolve a few tens of microseconds per step here):
+``departures`` the compiled departure pass against the NumPy path, ``same`` two
+identical variants (the noise of the test). It prints the listener time per step
+of each and the median and mean difference per block with its standard error.
 
 ``memory`` runs the plugin over a long simulation and prints the process RSS and the
 Python heap (tracemalloc) every few hundred steps: they stay flat apart from one
@@ -363,6 +371,56 @@ def memory(net, trips, vt, end):
         tracemalloc.stop()
 
 
+AB_SWITCHES = {
+    "same": lambda lis, a: None,
+    "departures": lambda lis, a: setattr(lis, "compiled_departures", a),
+}
+
+
+def ab(net, trips, vt, end, warm, rounds, variant):
+    """Variant A (switch on) against B (off) in blocks of four steps, A B B A or
+    B A A B at random, which cancels a linear drift within the block; the difference
+    of each block is (A₁ + A₂ − B₁ − B₂)/2 of the listener's time."""
+    from elevation.lane_index import LaneIndex
+
+    switch = AB_SWITCHES[variant]
+    lanes = LaneIndex.from_net(net)
+    rng = np.random.default_rng(1)
+    diffs, times = [], {True: [], False: []}
+    for _ in range(rounds):
+        conn = adapter.start(sumo_args(net, trips, vt, end))
+        try:
+            lis = RoadLoadListener(conn, lanes, VTypeCatalog([vt]))
+            k, block, flip = 0, [], False
+            while conn.running():
+                t = conn.time_s()
+                if k % 4 == 0:  # A B B A or B A A B at random: nothing periodic in the
+                    flip = bool(rng.integers(2))  # run (e.g. the garbage collector) aligns
+                a = (k % 4 in (0, 3)) != flip
+                k += 1
+                switch(lis, a)
+                conn.api.simulationStep()
+                t0 = time.perf_counter()
+                lis.step()
+                dt = time.perf_counter() - t0
+                if t >= warm:
+                    times[a].append(dt)
+                    block.append(dt)
+                    if len(block) == 4:
+                        d = (block[0] + block[3] - block[1] - block[2]) / 2
+                        diffs.append(-d if flip else d)
+                        block = []
+                else:
+                    block = []
+                    k = 0  # the first timed step starts a block
+        finally:
+            conn.close()
+    a, b, d = (1e6 * np.asarray(x) for x in (times[True], times[False], diffs))
+    print(f"A/B '{variant}' ({rounds} runs, {d.size} blocks of ABBA/BAAB): A mean {a.mean():.1f} "
+          f"µs, B mean {b.mean():.1f} µs a step; A − B per block: median {np.median(d):+.1f} µs, "
+          f"mean {d.mean():+.1f} ± {d.std() / np.sqrt(d.size):.1f} µs (standard error)")
+
+
 def main(argv=None):
     # as `roadload run` and plugin.runner.run do, for all three kinds alike
     keep_freed_memory()
@@ -378,7 +436,9 @@ def main(argv=None):
         print(json.dumps({"timed": t, "cpu": c, "steps": n, "vehicles": veh,
                           "in_listener": one_run.in_listener}))
         return
-    ap.add_argument("what", choices=("grid", "city", "reads", "memory"))
+    ap.add_argument("what", choices=("grid", "city", "reads", "memory", "ab"))
+    ap.add_argument("variant", nargs="?", default="same", choices=tuple(AB_SWITCHES),
+                    help="ab: the switch compared")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--end", type=float, default=None)
     ap.add_argument("--warm", type=float, default=300.0)
@@ -416,6 +476,8 @@ def main(argv=None):
             paired(net, trips, vt, end, o.warm, o.rounds, label)
         else:
             compare(net, trips, vt, end, o.warm, o.rounds, label, o.fresh)
+    elif o.what == "ab":
+        ab(net, trips, vt, end, o.warm, o.rounds, o.variant)
     elif o.what == "reads":
         reads(net, trips, vt, end)
     else:

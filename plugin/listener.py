@@ -856,6 +856,9 @@ class RoadLoadListener(EnergyBook):
         self._lane_length = np.ascontiguousarray(length)
         self._next_lane = self._predictable_successors(lanes, edge, length)
         self.fused = bool(fused)
+        # departures through plugin.fused.open_join (False: the NumPy path of depart and
+        # _join; the two leave the same state, which bench/bench_plugin.py's A/B test uses)
+        self.compiled_departures = True
         if self.fused:
             try:
                 self._load_kernels()
@@ -989,8 +992,8 @@ class RoadLoadListener(EnergyBook):
             if ev.arrived:
                 arrived = set(ev.arrived)
                 both = [v for v in ids if v in arrived]
-            if self.fused and not both and (self.lane_reads == "on-change" or (
-                    self.exact_climb and self._need_pos)):
+            if self.compiled_departures and self.fused and not both and (
+                    self.lane_reads == "on-change" or (self.exact_climb and self._need_pos)):
                 self._depart_compiled(ids, info, routes, time_s)
             else:
                 self.depart(ids, info.type_ids, routes, time_s)
