@@ -224,17 +224,79 @@ def test_advance_and_reread_checks_match_the_listener_rules():
     c2, p2, e2 = code.copy(), p.copy(), lane_end.copy()
     assert fused.check_rereads(idx, c2, p2, e2, *good, code_edge, end_by_code,
                                LANE_END_MARGIN_M, 1e-6)
-    assert_array_equal(c2[:4], good[0]) and assert_array_equal(p2[:4], good[1])
+    assert_array_equal(c2[:4], good[0])
+    assert_array_equal(p2[:4], good[1])
     assert_array_equal(e2[:4], end_by_code[good[0]])
     for bad in ((np.array([1, 2, 2, 0]), np.array([50.5, 1.0, 2.0, 7.0])),  # moved sideways 0.5 m
                 (np.array([1, 2, 2, 0]), np.array([50.0, 1.5, 2.0, 7.0]))):  # crossed, too far on
         c3, p3 = code.copy(), p.copy()
         assert not fused.check_rereads(idx, c3, p3, lane_end.copy(), *bad, code_edge,
                                        end_by_code, LANE_END_MARGIN_M, 1e-6)
-        assert_array_equal(c3, code) and assert_array_equal(p3, p)  # nothing stored
+        assert_array_equal(c3, code)  # nothing stored
+        assert_array_equal(p3, p)
         assert RoadLoadListener._moves_as_predicted(
             type("L", (), {"_code_edge": code_edge, "_lane_end": end_by_code})(),
             code[idx], p[idx], *bad) is False
+
+
+@pytest.mark.parametrize("seen", [False, True], ids=["flat", "climb"])
+def test_departures_open_and_join_as_the_numpy_path_does(seen):
+    """open_join against SlotTable.reset + _ComputeSet.add + the elevation of seen_at,
+    on slots that held a finished vehicle (every field dirty) and an unknown lane."""
+    from plugin.accounting import SlotTable
+    from plugin.listener import _ComputeSet
+
+    li = lanes()
+    ref = EnergyBook(li, params, 1.0, capacity=8)
+    ref._load_kernels()
+    lane_end = np.append(np.asarray(li.lane_length_m) - LANE_END_MARGIN_M, -np.inf)
+    types = (VehicleParams(name="a", mass_kg=1500.0, battery_capacity_wh=900.0,
+                           initial_charge_wh=300.0), VehicleParams(name="b", mass_kg=1830.0))
+    cap = np.array([t.battery_capacity_wh for t in types])
+    init = np.array([t.initial_charge_wh for t in types])
+    slots, tix = np.array([5, 2, 7]), np.array([1, 0, 1])
+    speed, code = np.array([3.0, 0.0, 12.5]), np.array([2, -1, 4])
+    pos, traced = np.array([40.0, 1.0, 150.0]), np.array([False, True, False])
+    tables, sets, slot_types = [], [], []
+    for _ in range(2):
+        t = SlotTable(8)
+        t.floats[:] = 7.0  # what a finished vehicle left behind
+        t.ints[:] = 3
+        t.depleted[:] = True
+        c = _ComputeSet(8)
+        c.add(["x", "y"], np.array([0, 1]), np.array([1, 1]), np.array([1.0, 2.0]), False,
+              np.array([0, 1]), np.array([5.0, 6.0]), np.array([9.0, 9.0]))
+        tables.append(t), sets.append(c), slot_types.append(np.full(8, -5))
+    # the NumPy path
+    t, c = tables[0], sets[0]
+    t.reset(slots, cap[tix], init[tix])
+    slot_types[0][slots] = tix
+    c.add(["p", "q", "r"], slots, tix, speed, traced, code, pos, lane_end[code])
+    if seen:
+        z = np.empty(3)
+        fused.elevations(code, pos, ref._lane_rows, ref._piece_rows, z)
+        t.z_prev_m[slots] = z
+    # the compiled pass
+    t, c = tables[1], sets[1]
+    n0 = c.reserve(3)
+    cols = c.cols
+    fused.open_join(slots, tix, speed, code, pos, traced, n0, t.floats, t.ints, t.active,
+                    t.depleted, t._FLOAT_FRESH, t._INT_FRESH, cap, init, slot_types[1],
+                    cols["slot"], cols["vtype"], cols["last_speed"], cols["traced"],
+                    cols["lane_code"], cols["lane_pos"], cols["lane_end"], lane_end, seen,
+                    ref._lane_rows, ref._piece_rows)
+    c.extend(["p", "q", "r"])
+    a, b = tables
+    assert_array_equal(a.floats, b.floats)
+    assert_array_equal(a.ints, b.ints)
+    assert_array_equal(a.active, b.active)
+    assert_array_equal(a.depleted, b.depleted)
+    assert_array_equal(slot_types[0], slot_types[1])
+    for name, _ in _ComputeSet.COLUMNS:
+        assert_array_equal(sets[0].col(name), sets[1].col(name))
+    assert sets[0].ids == sets[1].ids and sets[0].pos == sets[1].pos
+    assert np.isfinite(b.z_prev_m[[5, 7]]).all() == seen and np.isnan(b.z_prev_m[2])
+    assert b.charge_wh[2] == 300.0 and b.capacity_wh[5] == types[1].battery_capacity_wh
 
 
 @pytest.mark.sumo
