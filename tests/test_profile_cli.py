@@ -106,10 +106,15 @@ def test_options_reach_the_estimate(crest_csv, tmp_path, capsys):
     (["--threshold-deg", "nan"], "--threshold-deg must be a number >= 0, got nan"),
 ])
 def test_bad_options_exit_2_and_write_nothing(crest_csv, tmp_path, capsys, extra, text):
+    from plugin.vtypes import reset_default_log
+
+    reset_default_log()  # the vType defaults' INFO line is logged once per process
     out = tmp_path / "out"
     assert main(["profile", str(crest_csv), "--out", str(out), *extra]) == 2
-    err = capsys.readouterr().err
-    assert err.startswith("roadload: error:") and text in err and err.count("\n") == 1
+    lines = capsys.readouterr().err.splitlines()
+    # one error line, last; before it at most the INFO lines of a vehicle's defaults
+    assert lines[-1].startswith("roadload: error:") and text in lines[-1]
+    assert all(x.startswith("roadload: INFO: vType ") for x in lines[:-1])
     assert not out.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["crest.csv"]
 
