@@ -38,11 +38,12 @@ the city is one of the OSM networks shipped with SUMO (``tools/game/DRT/osm.net.
 part of Berlin, about 8,000 edges; or ``tools/game/A10KW/osm.net.xml``).
 
 ``ab`` compares two variants of the listener that leave the same state, alternating
-step by step within each run (blocks of A B B A or B A A B), so that the host's drift cancels (the
-run-against-run method cannot resolve a few tens of microseconds per step here):
-``departures`` the compiled departure pass against the NumPy path, ``same`` two
-identical variants (the noise of the test). It prints the listener time per step
-of each and the median and mean difference per block with its standard error.
+step by step within each run (blocks of A B B A or B A A B at random), so that the
+host's drift cancels (the run-against-run method cannot resolve a few tens of
+microseconds per step here): ``departures`` the compiled departure pass against the
+NumPy path, ``same`` two identical variants (the noise of the test). It prints the
+listener time per step of each and the median and mean difference per block with its
+standard error.
 
 ``memory`` runs the plugin over a long simulation and prints the process RSS and the
 Python heap (tracemalloc) every few hundred steps: they stay flat apart from one
@@ -416,9 +417,10 @@ def ab(net, trips, vt, end, warm, rounds, variant):
         finally:
             conn.close()
     a, b, d = (1e6 * np.asarray(x) for x in (times[True], times[False], diffs))
-    print(f"A/B '{variant}' ({rounds} runs, {d.size} blocks of ABBA/BAAB): A mean {a.mean():.1f} "
-          f"µs, B mean {b.mean():.1f} µs a step; A − B per block: median {np.median(d):+.1f} µs, "
-          f"mean {d.mean():+.1f} ± {d.std() / np.sqrt(d.size):.1f} µs (standard error)")
+    print(f"A/B '{variant}' ({rounds} runs, {d.size} blocks of ABBA/BAAB): "
+          f"A mean {a.mean():.1f} µs, B mean {b.mean():.1f} µs a step; A − B per block: "
+          f"median {np.median(d):+.1f} µs, mean {d.mean():+.1f} ± "
+          f"{d.std() / np.sqrt(d.size):.1f} µs (standard error)")
 
 
 def main(argv=None):
