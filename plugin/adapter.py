@@ -326,6 +326,18 @@ class DepartInfo(NamedTuple):
     speeds: np.ndarray
 
 
+def _getters(conn: Connection, domain: str, methods) -> tuple:
+    """The functions ``conn.api.<domain>.<method>``; with libsumo its SWIG functions
+    ``_libsumo.<domain>_<method>`` themselves, of which libsumo's Python methods are
+    one-line wrappers (calling them directly saves about 40 % of a getter's time)."""
+    raw = getattr(conn.api, "_libsumo", None) if conn.backend == "libsumo" else None
+    names = [f"{domain}_{m}" for m in methods]
+    if raw is not None and all(hasattr(raw, n) for n in names):
+        return tuple(getattr(raw, n) for n in names)
+    api = getattr(conn.api, domain)
+    return tuple(getattr(api, m) for m in methods)
+
+
 class StateReader:
     """Batched reads of vehicle state for the step listener.
 
@@ -351,26 +363,12 @@ class StateReader:
             self._vars.append(c.VAR_ANGLE)
         if slope:
             self._vars.append(c.VAR_SLOPE)
-        v = conn.api.vehicle
-        self._get = (v.getSpeed, v.getAcceleration, v.getLaneID, v.getLanePosition,
-                     v.getAngle, v.getSlope)
-        raw = getattr(conn.api, "_libsumo", None) if conn.backend == "libsumo" else None
-        names = ("vehicle_getSpeed", "vehicle_getAcceleration", "vehicle_getLaneID",
-                 "vehicle_getLanePosition", "vehicle_getAngle", "vehicle_getSlope")
-        if raw is not None and all(hasattr(raw, n) for n in names):
-            # libsumo's Python getters are one-line wrappers around these SWIG functions;
-            # calling them directly saves about 40 % of the read time per vehicle
-            self._get = tuple(getattr(raw, n) for n in names)
-        sim = conn.api.simulation
-        self._events = (sim.getDepartedIDList, sim.getArrivedIDList,
-                        sim.getStartingTeleportIDList, sim.getEndingTeleportIDList)
-        self._info = (v.getTypeID, v.getRouteID, v.getRoute)
-        ev_names = ("simulation_getDepartedIDList", "simulation_getArrivedIDList",
-                    "simulation_getStartingTeleportIDList", "simulation_getEndingTeleportIDList")
-        info_names = ("vehicle_getTypeID", "vehicle_getRouteID", "vehicle_getRoute")
-        if raw is not None and all(hasattr(raw, n) for n in ev_names + info_names):
-            self._events = tuple(getattr(raw, n) for n in ev_names)
-            self._info = tuple(getattr(raw, n) for n in info_names)
+        self._get = _getters(conn, "vehicle", ("getSpeed", "getAcceleration", "getLaneID",
+                                              "getLanePosition", "getAngle", "getSlope"))
+        self._events = _getters(conn, "simulation", (
+            "getDepartedIDList", "getArrivedIDList", "getStartingTeleportIDList",
+            "getEndingTeleportIDList"))
+        self._info = _getters(conn, "vehicle", ("getTypeID", "getRouteID", "getRoute"))
 
     def events(self) -> StepEvents:
         dep, arr, t_start, t_end = self._events

@@ -901,6 +901,11 @@ class RoadLoadListener(EnergyBook):
         self._cs.remove(ids)
         super()._close(ids, time_s, status)
 
+    def _joins_read_places(self) -> bool:
+        """Whether joining vehicles have their lane and position read (the lanes are
+        tracked, or the exact climb needs their first elevation)."""
+        return self.lane_reads == "on-change" or (self.exact_climb and self._need_pos)
+
     def _join(self, ids, speeds) -> None:
         """Vehicles that are computed from the next step on (departed, teleport ended)."""
         slot_of = self._slot_of
@@ -913,7 +918,7 @@ class RoadLoadListener(EnergyBook):
         slots = np.array([slot_of[v] for v in ids], dtype=np.int64)
         traced = (np.array([v in self.trace_ids for v in ids], dtype=bool) if self.trace_ids
                   else False)
-        if self.lane_reads == "on-change" or (self.exact_climb and self._need_pos):
+        if self._joins_read_places():
             lane_ids, pos = self.reader.places(ids)
             code = self.lane_codes(lane_ids)
             self._cs.add(ids, slots, self._slot_type[slots], speeds, traced, code, pos,
@@ -993,7 +998,7 @@ class RoadLoadListener(EnergyBook):
                 arrived = set(ev.arrived)
                 both = [v for v in ids if v in arrived]
             if self.compiled_departures and self.fused and not both and (
-                    self.lane_reads == "on-change" or (self.exact_climb and self._need_pos)):
+                    self._joins_read_places()):
                 self._depart_compiled(ids, info, routes, time_s)
             else:
                 self.depart(ids, info.type_ids, routes, time_s)
