@@ -1,6 +1,10 @@
 """The compiled per-step loops (plugin/physics/kernel.py) against the NumPy functions that
 define the model (roadload.physics.step.evaluate_step and roadload.physics.accounting), without SUMO.
 
+Each test without SUMO runs twice: with the loops compiled ahead of time at installation
+(roadload.physics._kernel_aot, what a run uses) and with numba's at run time
+(ROADLOAD_KERNEL=aot / jit, roadload.physics.aot).
+
 Two EnergyBooks get the same vehicles and the same steps; one books them with
 EnergyBook.account (NumPy), the other with EnergyBook.account_compiled. Every
 accumulator, counter, per-edge total, depletion record and trace row must agree to
@@ -15,13 +19,22 @@ from numpy.testing import assert_allclose, assert_array_equal
 
 from roadload.elevation.lane_index import LaneIndex
 from roadload.io import vtypes
-from roadload.physics import kernel as fused
+from roadload.physics import aot
 from roadload.physics.constants import DEFAULT_SETTINGS, MODEL_NOTES_SUMO_RULE, SUMO_COMPAT
 from roadload.sim.book import EnergyBook
 from roadload.sim.listener import LANE_CHECK_EVERY, LANE_END_MARGIN_M, RoadLoadListener
 from roadload.physics.vehicle import VehicleParams
 
 RTOL = 1e-12
+
+
+@pytest.fixture(params=["aot", "jit"])
+def fused(request, monkeypatch):
+    """The compiled loops of one kind; the books built in the test load the same kind."""
+    monkeypatch.setenv("ROADLOAD_KERNEL", request.param)
+    ns = aot.load()
+    assert ns.source == request.param
+    return ns
 
 TYPES = {
     # front drive, SUMO defaults
@@ -140,7 +153,7 @@ def assert_same(ref: EnergyBook, cmp_: EnergyBook):
 @pytest.mark.parametrize("settings", [DEFAULT_SETTINGS, SUMO_COMPAT, MODEL_NOTES_SUMO_RULE,
                                       DEFAULT_SETTINGS.with_(rolling_cos_grade=False)],
                          ids=["midpoint", "sumo-1.28", "model-notes-sumo", "no-cos"])
-def test_compiled_step_books_what_the_numpy_step_books(settings):
+def test_compiled_step_books_what_the_numpy_step_books(settings, fused):
     ref, cmp_ = drive(settings, trace=("v1", "v6", "v5"))
     assert_same(ref, cmp_)
     # the scenario exercised what it is meant to
@@ -162,14 +175,14 @@ def test_compiled_step_books_what_the_numpy_step_books(settings):
     dict(accel_given=False), dict(accel_given=False, settings=SUMO_COMPAT),
 ], ids=["wind", "wind-sumo", "sumo-slope", "surfaces", "sampled-grade", "exact-climb-sumo",
         "accel-from-speed", "accel-from-speed-sumo"])
-def test_compiled_step_options(case):
+def test_compiled_step_options(case, fused):
     case = dict(case)
     settings = case.pop("settings", DEFAULT_SETTINGS)
     ref, cmp_ = drive(settings, trace=("v2",), **case)
     assert_same(ref, cmp_)
 
 
-def test_flat_network_and_empty_step():
+def test_flat_network_and_empty_step(fused):
     ref, cmp_ = book(DEFAULT_SETTINGS), book(DEFAULT_SETTINGS)
     for b in (ref, cmp_):
         b.depart(["a", "b"], ["car", "van"], ["r", "r"], 0.0)
@@ -183,7 +196,7 @@ def test_flat_network_and_empty_step():
     assert (ref.table.grade_j[s] == 0).all()
 
 
-def test_advance_and_reread_checks_match_the_listener_rules():
+def test_advance_and_reread_checks_match_the_listener_rules(fused):
     """advance_positions / check_rereads against the rules of RoadLoadListener._advance
     and _moves_as_predicted, written out here."""
     rng = np.random.default_rng(3)
@@ -255,7 +268,7 @@ def test_advance_and_reread_checks_match_the_listener_rules():
 
 
 @pytest.mark.parametrize("seen", [False, True], ids=["flat", "climb"])
-def test_departures_open_and_join_as_the_numpy_path_does(seen):
+def test_departures_open_and_join_as_the_numpy_path_does(seen, fused):
     """open_join against SlotTable.reset + _ComputeSet.add + the elevation of seen_at,
     on slots that held a finished vehicle (every field dirty) and an unknown lane."""
     from roadload.physics.accounting import SlotTable
@@ -376,8 +389,10 @@ def test_tracked_lanes_and_positions_are_sumos():
 
 
 @pytest.mark.sumo
-def test_without_numba_the_listener_runs_the_numpy_step(tmp_path, monkeypatch, caplog):
-    """numba missing (or broken): one warning, and the NumPy step gives the same totals."""
+def test_without_numba_the_listener_runs_the_ahead_of_time_loops_or_the_numpy_step(
+        tmp_path, monkeypatch, caplog):
+    """numba missing (or broken): the loops built at installation run as before, with the
+    same totals; without those too, one warning, and the NumPy step gives the same totals."""
     import sys
 
     from roadload.sim.runner import RunOptions, run
@@ -388,12 +403,18 @@ def test_without_numba_the_listener_runs_the_numpy_step(tmp_path, monkeypatch, c
     import roadload.physics
 
     monkeypatch.setitem(sys.modules, "roadload.physics.kernel", None)  # the import fails
-    monkeypatch.delattr(roadload.physics, "kernel")
+    monkeypatch.delattr(roadload.physics, "kernel", raising=False)
+    monkeypatch.setitem(sys.modules, "numba", None)
+    aot_only = run(RunOptions(config=cfg, surfaces=False, progress=False))
+    assert aot_only.listener.fused and aot_only.listener._kernels.source == "aot"
+    monkeypatch.setitem(sys.modules, f"roadload.physics.{aot.MODULE}", None)
+    monkeypatch.delattr(roadload.physics, aot.MODULE, raising=False)
     res = run(RunOptions(config=cfg, surfaces=False, progress=False))
     assert not res.listener.fused and ref.listener.fused
     assert "the compiled step is not available" in caplog.text
-    (_, a), (_, b) = ref.listener.vehicle_totals(), res.listener.vehicle_totals()
+    (_, a), (_, b), (_, c) = (r.listener.vehicle_totals() for r in (ref, res, aot_only))
     for k in a:
+        assert_array_equal(c[k], a[k], err_msg=k)
         assert_allclose(b[k], a[k], rtol=1e-9, atol=1e-9, err_msg=k)
 
 

@@ -113,67 +113,13 @@ _TORQUE_LIM, _POWER_LIM, _REC_TORQUE_LIM, _REC_POWER_LIM, _MAP_UNDEF, _SUMO_NAN 
 _E_BATTERY, _E_WHEEL, _E_DISTANCE, _E_TIME = (EdgeTable.COLUMNS.index(c) for c in (
     "battery_j", "wheel_j", "distance_m", "time_s"))
 
-#: Column order of :func:`type_columns` (per-vType parameters the loop reads).
-TYPE_COLUMNS = ("roll_mass_kg", "mass_kg", "cd_area_m2", "inertial_mass_kg",
-                "front_static_share", "mass_h_over_l_kg", "mu_peak",
-                "propulsion_efficiency", "recuperation_efficiency", "aux_power_w",
-                "max_regen_power_w", "yaw_drag_k",
-                # the MMPEVEM drivetrain (roadload.physics.vehicle.DRIVETRAIN_ARRAY_FIELDS)
-                "mmpevem", "map_index", "gear_ratio", "gear_efficiency", "max_torque_nm",
-                "max_power_w", "max_recuperation_torque_nm", "max_recuperation_power_w",
-                "battery_resistance_ohm", "battery_voltage_v", "moment_of_inertia_kgm2",
-                "wheel_radius_m", "roll_coefficient", "drag_coefficient", "front_area_m2")
-(_T_ROLL_MASS, _T_MASS, _T_CD_AREA, _T_INERTIAL_MASS, _T_FRONT_SHARE, _T_MASS_H_OVER_L,
- _T_MU_PEAK, _T_ETA_PROP, _T_ETA_REC, _T_AUX, _T_MAX_REGEN, _T_YAW_K,
- _T_MMPEVEM, _T_MAP, _T_GEAR, _T_ETA_GEAR, _T_M_MAX, _T_P_MAX, _T_M_REC, _T_P_REC, _T_RES,
- _T_VOLT, _T_THETA, _T_RADIUS, _T_CRR, _T_CD, _T_AREA) = range(len(TYPE_COLUMNS))
-
-
-def type_columns(types) -> np.ndarray:
-    """The per-vType parameters of a :class:`roadload.physics.vehicle.VehicleArrays` as one
-    (n_types, len(TYPE_COLUMNS)) array in :data:`TYPE_COLUMNS` order (SI units as named
-    there; ``mmpevem`` 1.0 / 0.0, ``map_index`` the loss map's row)."""
-    return np.ascontiguousarray(np.column_stack(
-        [np.broadcast_to(np.asarray(getattr(types, c), dtype=float), types.mass_kg.shape)
-         for c in TYPE_COLUMNS]))
-
-
-#: Columns of the per-lane rows that :func:`step_account` reads (:func:`lane_rows`).
-LANE_COLUMNS = ("geometry_factor", "shape_length_m", "lane_base_m", "first_point",
-                "end_point", "edge_code", "internal", "rolling_factor")
-(_L_GEOMETRY, _L_SHAPE_LENGTH, _L_BASE, _L_FIRST, _L_END, _L_EDGE, _L_INTERNAL,
- _L_ROLL_FACTOR) = range(len(LANE_COLUMNS))
-
-
-def lane_rows(lanes, edge_code, internal, rolling_factor=None) -> np.ndarray:
-    """Everything the loop needs of a lane, one row of 8 numbers (64 bytes) per
-    lane code, in :data:`LANE_COLUMNS` order: the lane index's geometry factor, shape
-    length [m], base station of its flattened stations [m], its first and end point in
-    the point arrays, the accounting edge code, whether it is a junction lane, and the
-    factor on the rolling coefficient of its edge (1 without surfaces)."""
-    n, gf, shape_len, base, _, start, _ = lanes.kernel_arrays()
-    factor = (np.ones(n) if rolling_factor is None
-              else np.asarray(rolling_factor, dtype=float)[np.asarray(edge_code)])
-    return np.ascontiguousarray(np.column_stack(
-        [gf, shape_len, base, start[:-1], start[1:], edge_code, internal, factor]
-    ).astype(float).reshape(n, len(LANE_COLUMNS)))
-
-
-#: Columns of the piece rows (:func:`piece_rows`): the lane index's piece table and the
-#: flattened station.
-PIECE_COLUMNS = ("theta_rad", "sin_theta", "cos_theta", "curvature_1pm", "dcurvature_1pm2",
-                 "station_m", "elevation_m", "flat_station_m")
-(_P_THETA, _P_SIN, _P_COS, _P_KAPPA, _P_DKAPPA, _P_STATION, _P_Z, _P_KEY) = range(
-    len(PIECE_COLUMNS))
-
-
-def piece_rows(lanes) -> np.ndarray:
-    """The lane index's piece table with the flattened station as an 8th column (64
-    bytes per piece), in :data:`PIECE_COLUMNS` order: θ, sin θ, cos θ, κ at the start
-    [1/m], dκ/ds [1/m²], start station [m], start elevation [m], flattened station [m]."""
-    _, _, _, _, station, _, table = lanes.kernel_arrays()
-    return np.ascontiguousarray(np.column_stack([table, station]).reshape(
-        len(station), len(PIECE_COLUMNS)))
+from roadload.physics.tables import (  # noqa: F401 (the tables' builders, re-exported)
+    LANE_COLUMNS, PIECE_COLUMNS, TYPE_COLUMNS, L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY,
+    L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH, P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN,
+    P_STATION, P_THETA, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA, T_CRR, T_ETA_GEAR, T_ETA_PROP,
+    T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS, T_MAP, T_MASS, T_MASS_H_OVER_L,
+    T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC, T_P_MAX, T_P_REC, T_RADIUS, T_RES,
+    T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K, lane_rows, piece_rows, type_columns)
 
 
 @_jit
@@ -183,27 +129,27 @@ def _road_at(c, pos, lanes, pieces):
     (0, 1, 0, NaN))."""
     if c < 0 or c >= lanes.shape[0]:
         return 0.0, 1.0, 0.0, np.nan
-    off = min(pos * lanes[c, _L_GEOMETRY], lanes[c, _L_SHAPE_LENGTH])
+    off = min(pos * lanes[c, L_GEOMETRY], lanes[c, L_SHAPE_LENGTH])
     off = max(off, 0.0)
-    key = lanes[c, _L_BASE] + off
+    key = lanes[c, L_BASE] + off
     # the last point at or before key among the lane's points (searchsorted "right" − 1
     # on the flattened stations: the key always falls within its own lane's points)
-    lo = int(lanes[c, _L_FIRST])
-    end = int(lanes[c, _L_END])
+    lo = int(lanes[c, L_FIRST])
+    end = int(lanes[c, L_END])
     hi = end
     while lo < hi:
         mid = (lo + hi) >> 1
-        if pieces[mid, _P_KEY] <= key:
+        if pieces[mid, P_KEY] <= key:
             lo = mid + 1
         else:
             hi = mid
     j = min(lo - 1, end - 2)
-    along = off - pieces[j, _P_STATION]
-    kappa = pieces[j, _P_DKAPPA] * along
-    kappa += pieces[j, _P_KAPPA]
-    z = pieces[j, _P_SIN] * along
-    z += pieces[j, _P_Z]
-    return pieces[j, _P_SIN], pieces[j, _P_COS], kappa, z
+    along = off - pieces[j, P_STATION]
+    kappa = pieces[j, P_DKAPPA] * along
+    kappa += pieces[j, P_KAPPA]
+    z = pieces[j, P_SIN] * along
+    z += pieces[j, P_Z]
+    return pieces[j, P_SIN], pieces[j, P_COS], kappa, z
 
 
 @_jit
@@ -278,39 +224,39 @@ def _step_account(digest=CORE_DIGEST):
                     climb = (sg * v) * dt
             climb_out[i] = climb
             # the vehicle's parameters (μ·m times the surface's factor)
-            roll_mass = tp[t, _T_ROLL_MASS]
+            roll_mass = tp[t, T_ROLL_MASS]
             if have_roll_factor and c >= 0:
-                roll_mass = roll_mass * lanes[c, _L_ROLL_FACTOR]
-            mass = tp[t, _T_MASS]
-            inertial_mass = tp[t, _T_INERTIAL_MASS]
+                roll_mass = roll_mass * lanes[c, L_ROLL_FACTOR]
+            mass = tp[t, T_MASS]
+            inertial_mass = tp[t, T_INERTIAL_MASS]
             # forces, axle loads, energy, battery, slip (roadload.physics.core)
             roll, grade, aero, inertia, total, wheel_power, g_sin = _road_load(
-                v, a, sg, cg, roll_mass, mass, half_rho * tp[t, _T_CD_AREA], inertial_mass,
-                tp[t, _T_YAW_K], head[i] if have_head else 0.0,
+                v, a, sg, cg, roll_mass, mass, half_rho * tp[t, T_CD_AREA], inertial_mass,
+                tp[t, T_YAW_K], head[i] if have_head else 0.0,
                 cross[i] if have_cross else 0.0, g, rolling_cos, have_head, have_cross)
-            front, rear = _axle_loads(v, a, cg, g_sin, kappa, mass, tp[t, _T_FRONT_SHARE],
-                                      tp[t, _T_MASS_H_OVER_L], g)
+            front, rear = _axle_loads(v, a, cg, g_sin, kappa, mass, tp[t, T_FRONT_SHARE],
+                                      tp[t, T_MASS_H_OVER_L], g)
             vdt, e_wheel, mean_power, e_inertia, e_grade = _step_energy(
                 v_end, v, v_prev, dt, total, grade, inertia, wheel_power, mass,
                 inertial_mass, climb, g, rule_sumo, exact_climb)
-            aux = tp[t, _T_AUX]
+            aux = tp[t, T_AUX]
             p_battery, p_traction, p_regen, friction = _battery_flows(
-                mean_power, aux, tp[t, _T_ETA_PROP], tp[t, _T_ETA_REC], tp[t, _T_MAX_REGEN],
+                mean_power, aux, tp[t, T_ETA_PROP], tp[t, T_ETA_REC], tp[t, T_MAX_REGEN],
                 aux_before)
-            if tp[t, _T_MMPEVEM] != 0.0:  # the MMPEVEM drivetrain (book.EnergyBook._drivetrain)
+            if tp[t, T_MMPEVEM] != 0.0:  # the MMPEVEM drivetrain (book.EnergyBook._drivetrain)
                 if rule_sumo:
-                    f_w, v_w = _sumo_traction(v_end, a, sg, cg, dt, mass, tp[t, _T_RADIUS],
-                                              tp[t, _T_THETA], tp[t, _T_CRR], tp[t, _T_CD],
-                                              tp[t, _T_AREA])
+                    f_w, v_w = _sumo_traction(v_end, a, sg, cg, dt, mass, tp[t, T_RADIUS],
+                                              tp[t, T_THETA], tp[t, T_CRR], tp[t, T_CD],
+                                              tp[t, T_AREA])
                 else:
                     f_w, v_w = _wheel_input(v, e_wheel, total, dt)
-                k = int(tp[t, _T_MAP])
+                k = int(tp[t, T_MAP])
                 (cell, _, p_motor, motor_loss, gear_loss, battery_loss, friction, deficit, _,
                  _, t_lim, p_lim, undefined, ok) = _drive_point(
                     f_w, v_w, map_n[k], map_n_len[k], map_m[k], map_m_len[k], map_loss[k],
-                    tp[t, _T_RADIUS], tp[t, _T_GEAR], tp[t, _T_ETA_GEAR], tp[t, _T_M_MAX],
-                    tp[t, _T_P_MAX], tp[t, _T_M_REC], tp[t, _T_P_REC], tp[t, _T_RES],
-                    tp[t, _T_VOLT], aux)
+                    tp[t, T_RADIUS], tp[t, T_GEAR], tp[t, T_ETA_GEAR], tp[t, T_M_MAX],
+                    tp[t, T_P_MAX], tp[t, T_M_REC], tp[t, T_P_REC], tp[t, T_RES],
+                    tp[t, T_VOLT], aux)
                 p_battery = cell
                 net = cell - aux
                 p_traction = max(net, 0.0)
@@ -328,7 +274,7 @@ def _step_account(digest=CORE_DIGEST):
                 si[s, _MAP_UNDEF] += int(undefined)
                 si[s, _SUMO_NAN] += 1 - int(ok)
             e_battery = p_battery * dt
-            slip = _slips(total, front, rear, drive_code[t], tp[t, _T_MU_PEAK])
+            slip = _slips(total, front, rear, drive_code[t], tp[t, T_MU_PEAK])
             # per vehicle (roadload.physics.accounting.SlotTable.add_step)
             sf[s, _BATTERY] += e_battery
             sf[s, _TRACTION] += p_traction * dt
@@ -349,10 +295,10 @@ def _step_account(digest=CORE_DIGEST):
             prev = si[s, _EDGE]
             if n_lanes == 0:
                 edge = -1
-            elif c < 0 or lanes[c, _L_INTERNAL] != 0.0:
+            elif c < 0 or lanes[c, L_INTERNAL] != 0.0:
                 edge = prev
             else:
-                edge = np.int64(lanes[c, _L_EDGE])
+                edge = np.int64(lanes[c, L_EDGE])
             si[s, _EDGE] = edge
             if edge >= 0:  # roadload.physics.accounting.EdgeTable.add_step
                 ef[edge, _E_BATTERY] += e_battery

@@ -168,7 +168,7 @@ class EnergyBook:
         self.depletions: list[dict] = []
         self.steps = 0
         self.time_s = 0.0
-        self._kernels = None  # roadload.physics.kernel, loaded by the first account_compiled
+        self._kernels = None  # roadload.physics.aot.load(), by the first account_compiled
 
     # ------------------------------------------------------------ vTypes
     def _type_index(self, type_id: str) -> int | None:
@@ -626,12 +626,14 @@ class EnergyBook:
         return f[:n], i[:n]
 
     def _load_kernels(self) -> None:
-        """The compiled loops and the arrays they read (numba is imported here, on the
-        first compiled step, not with the package)."""
+        """The compiled loops (:func:`roadload.physics.aot.load`: built ahead of time at
+        installation, else numba's, imported here on the first compiled step) and the
+        arrays they read. ImportError when neither is available."""
         if self._kernels is not None:
             return
-        from roadload.physics import kernel as kernels
+        from roadload.physics import aot
 
+        kernels = aot.load()
         self._kernels = kernels
         self._lane_rows = kernels.lane_rows(self.lanes, self.edge_codes.lane_edge,
                                             self.edge_codes.internal, self._roll_factor)

@@ -82,7 +82,7 @@ class _ComputeSet:
         self.capacity = 0
         self.cols: dict[str, np.ndarray] = {}
         self.moved = 0  # vehicles moved into holes since the last sort()
-        self.kernels = None  # roadload.physics.kernel, when the listener runs the compiled loops
+        self.kernels = None  # roadload.physics.aot.load(), when the listener runs the compiled loops
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
@@ -264,7 +264,7 @@ class CompiledStepper(NumpyStepper):
 
     def __init__(self, lis: "RoadLoadListener"):
         super().__init__(lis)
-        lis._load_kernels()  # ImportError without numba
+        lis._load_kernels()  # ImportError without the ahead-of-time module and numba
         self.k = lis._kernels
         lis._cs.kernels = self.k  # the compute set's holes filled in one pass
 

@@ -1,0 +1,74 @@
+"""The tables the compiled loops read: their column names and the functions that build
+them (pure NumPy, no numba).
+
+:mod:`roadload.physics.kernel` (numba, compiled at run time) and its ahead-of-time build
+(:mod:`roadload.physics.aot`) index these tables with the column constants below, so the
+listener and the book can build them without importing numba.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+#: Column order of :func:`type_columns` (per-vType parameters the loop reads).
+TYPE_COLUMNS = ("roll_mass_kg", "mass_kg", "cd_area_m2", "inertial_mass_kg",
+                "front_static_share", "mass_h_over_l_kg", "mu_peak",
+                "propulsion_efficiency", "recuperation_efficiency", "aux_power_w",
+                "max_regen_power_w", "yaw_drag_k",
+                # the MMPEVEM drivetrain (roadload.physics.vehicle.DRIVETRAIN_ARRAY_FIELDS)
+                "mmpevem", "map_index", "gear_ratio", "gear_efficiency", "max_torque_nm",
+                "max_power_w", "max_recuperation_torque_nm", "max_recuperation_power_w",
+                "battery_resistance_ohm", "battery_voltage_v", "moment_of_inertia_kgm2",
+                "wheel_radius_m", "roll_coefficient", "drag_coefficient", "front_area_m2")
+(T_ROLL_MASS, T_MASS, T_CD_AREA, T_INERTIAL_MASS, T_FRONT_SHARE, T_MASS_H_OVER_L,
+ T_MU_PEAK, T_ETA_PROP, T_ETA_REC, T_AUX, T_MAX_REGEN, T_YAW_K,
+ T_MMPEVEM, T_MAP, T_GEAR, T_ETA_GEAR, T_M_MAX, T_P_MAX, T_M_REC, T_P_REC, T_RES,
+ T_VOLT, T_THETA, T_RADIUS, T_CRR, T_CD, T_AREA) = range(len(TYPE_COLUMNS))
+
+
+def type_columns(types) -> np.ndarray:
+    """The per-vType parameters of a :class:`roadload.physics.vehicle.VehicleArrays` as one
+    (n_types, len(TYPE_COLUMNS)) array in :data:`TYPE_COLUMNS` order (SI units as named
+    there; ``mmpevem`` 1.0 / 0.0, ``map_index`` the loss map's row)."""
+    return np.ascontiguousarray(np.column_stack(
+        [np.broadcast_to(np.asarray(getattr(types, c), dtype=float), types.mass_kg.shape)
+         for c in TYPE_COLUMNS]))
+
+
+#: Columns of the per-lane rows that :func:`step_account` reads (:func:`lane_rows`).
+LANE_COLUMNS = ("geometry_factor", "shape_length_m", "lane_base_m", "first_point",
+                "end_point", "edge_code", "internal", "rolling_factor")
+(L_GEOMETRY, L_SHAPE_LENGTH, L_BASE, L_FIRST, L_END, L_EDGE, L_INTERNAL,
+ L_ROLL_FACTOR) = range(len(LANE_COLUMNS))
+
+
+def lane_rows(lanes, edge_code, internal, rolling_factor=None) -> np.ndarray:
+    """Everything the loop needs of a lane, one row of 8 numbers (64 bytes) per
+    lane code, in :data:`LANE_COLUMNS` order: the lane index's geometry factor, shape
+    length [m], base station of its flattened stations [m], its first and end point in
+    the point arrays, the accounting edge code, whether it is a junction lane, and the
+    factor on the rolling coefficient of its edge (1 without surfaces)."""
+    n, gf, shape_len, base, _, start, _ = lanes.kernel_arrays()
+    factor = (np.ones(n) if rolling_factor is None
+              else np.asarray(rolling_factor, dtype=float)[np.asarray(edge_code)])
+    return np.ascontiguousarray(np.column_stack(
+        [gf, shape_len, base, start[:-1], start[1:], edge_code, internal, factor]
+    ).astype(float).reshape(n, len(LANE_COLUMNS)))
+
+
+#: Columns of the piece rows (:func:`piece_rows`): the lane index's piece table and the
+#: flattened station.
+PIECE_COLUMNS = ("theta_rad", "sin_theta", "cos_theta", "curvature_1pm", "dcurvature_1pm2",
+                 "station_m", "elevation_m", "flat_station_m")
+(P_THETA, P_SIN, P_COS, P_KAPPA, P_DKAPPA, P_STATION, P_Z, P_KEY) = range(
+    len(PIECE_COLUMNS))
+
+
+def piece_rows(lanes) -> np.ndarray:
+    """The lane index's piece table with the flattened station as an 8th column (64
+    bytes per piece), in :data:`PIECE_COLUMNS` order: θ, sin θ, cos θ, κ at the start
+    [1/m], dκ/ds [1/m²], start station [m], start elevation [m], flattened station [m]."""
+    _, _, _, _, station, _, table = lanes.kernel_arrays()
+    return np.ascontiguousarray(np.column_stack([table, station]).reshape(
+        len(station), len(PIECE_COLUMNS)))

@@ -1,0 +1,101 @@
+"""The compiled loops built ahead of time at installation (roadload.physics._kernel_aot,
+setup.py, roadload.physics.aot): there, current, used by a run without numba, and the
+same to the last bit as numba's compilation of the same functions at run time."""
+
+from __future__ import annotations
+
+import json
+import logging
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numpy.testing import assert_array_equal
+
+from roadload.errors import UserError
+from roadload.physics import aot
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_installation_built_the_loops_from_this_source():
+    """`pip install` (setup.py's build_ext) compiled the module, from the physics source
+    installed now (an editable install rebuilds it with `pip install -e .`)."""
+    ns = aot.load_aot()
+    assert ns.source == "aot"
+    assert set(aot.SIGNATURES) <= set(vars(ns))
+    import importlib
+
+    mod = importlib.import_module(f"roadload.physics.{aot.MODULE}")
+    assert mod.source_digest() == aot.source_digest()
+
+
+def test_a_stale_module_is_not_used(monkeypatch, caplog):
+    """Physics source changed after the build: numba compiles the loops instead (an INFO
+    line says why); ROADLOAD_KERNEL=aot refuses; an unknown value is a user error."""
+    real = aot.source_digest()
+    monkeypatch.setattr(aot, "source_digest", lambda: real ^ 1)
+    with caplog.at_level(logging.INFO, logger="roadload.physics.aot"):
+        assert aot.load().source == "jit"
+    assert "built from other physics source" in caplog.text
+    monkeypatch.setenv("ROADLOAD_KERNEL", "aot")
+    with pytest.raises(ImportError, match="reinstall"):
+        aot.load()
+    monkeypatch.setenv("ROADLOAD_KERNEL", "fast")
+    with pytest.raises(UserError, match="ROADLOAD_KERNEL='fast'"):
+        aot.load()
+
+
+def test_the_digest_covers_every_physics_module():
+    names = {p.name for p in aot._physics_files()}
+    assert {"core.py", "drivetrain.py", "kernel.py", "tables.py", "accounting.py"} <= names
+
+
+def test_a_call_of_another_type_is_refused_not_recompiled():
+    ns = aot.load_aot()
+    out = np.empty(2, dtype=np.int64)
+    idx = np.array([0, 1], dtype=np.int64)
+    assert ns.strays(idx, np.array([0.0, 1.0]), np.array([0.0, 2.0]), 1e-6, out) == 1
+    with pytest.raises(TypeError):
+        ns.strays(idx.astype(np.int32), np.array([0.0, 1.0]), np.array([0.0, 2.0]), 1e-6, out)
+
+
+@pytest.mark.sumo
+def test_a_run_imports_no_numba(tmp_path):
+    """The whole `roadload run` of the Tezpur scenario in a fresh process, as a user
+    starts it: the compiled step runs and numba is never imported."""
+    code = (
+        "import sys\n"
+        "from roadload.cli.main import main\n"
+        f"rc = main(['-q', 'run', '--out', {str(tmp_path / 'out')!r}, '--no-figures'])\n"
+        "print('numba' in sys.modules, 'llvmlite' in sys.modules, rc)\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       cwd=tmp_path, timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.split()[-3:] == ["False", "False", "0"], p.stdout + p.stderr
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["vehicles"] > 0
+
+
+@pytest.mark.sumo
+def test_ahead_of_time_and_numba_runs_give_the_same_bits(tmp_path, monkeypatch):
+    """hilltown's test demand with wind (head- and cross-wind terms) and SUMO's slope
+    read too: every total of every vehicle and edge equal to the last bit."""
+    from roadload.sim.runner import RunOptions, run
+
+    cfg = ROOT / "sumo_scenarios" / "hilltown" / "hilltown_test.sumocfg"
+    out = {}
+    for kind in ("aot", "jit"):
+        monkeypatch.setenv("ROADLOAD_KERNEL", kind)
+        r = run(RunOptions(config=cfg, end_s=300.0, wind_speed_mps=6.0, wind_from_deg=250.0,
+                           progress=False))
+        assert r.listener.fused and r.listener._kernels.source == kind
+        meta, totals = r.listener.vehicle_totals()
+        out[kind] = (meta, totals, r.listener.edges.floats.copy())
+    (ma, ta, ea), (mj, tj, ej) = out["aot"], out["jit"]
+    assert len(ma) > 20 and ma == mj
+    for k in ta:
+        assert_array_equal(ta[k], tj[k], err_msg=k)
+    assert_array_equal(ea, ej)
