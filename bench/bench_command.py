@@ -47,14 +47,15 @@ the round's own ``sumo`` run wrote; the ratio is the replay's time over the SUMO
 
 ``profile`` runs ``roadload run`` once under ``python -X importtime`` (the modules
 imported, by their cumulative time) and once in this process, phase by phase: imports,
-the network read, the lane index, the surfaces, SUMO's start, the listener's start,
-the first step (numba's cached machine code is loaded there), then every step with the
-listener's time and SUMO's time summed separately (the per-step breakdown), and the
-reports, in wall and CPU time; "start-up and end beyond SUMO" sums the phases that a
-bare libsumo loop does not have (with the lane index from its cache, as in every run
-after the first on a network). It also times, in a fresh process, numba's import and
-the first call of each compiled function the listener calls (which loads its cached
-machine code).
+the network read, the lane index, the surfaces, SUMO's start, the listener's start (it
+loads the compiled loops), the first step, then every step with the listener's time and
+SUMO's time summed separately (the per-step breakdown), and the reports, in wall and CPU
+time; "start-up beyond SUMO" sums the phases before the first step that a bare libsumo
+loop does not have (with the lane index from its cache, as in every run after the first
+on a network), "end beyond SUMO" those after the last. It also times, in fresh
+processes, the load of the compiled loops built ahead of time (what a run does) and, for
+comparison, numba's import and the first call of each function it compiles at run time
+(``ROADLOAD_KERNEL=jit``).
 """
 
 from __future__ import annotations
@@ -298,7 +299,8 @@ def profile(cfg: Path, end: float, out_dir: Path) -> dict:
     phases = json.loads(p.stdout.strip().splitlines()[-1])
     print("phases of one run, in one process [s wall, s CPU]:")
     for k, v in phases.items():
-        text = f"{v[0]:8.3f} {v[1]:8.3f}" if isinstance(v, list) else f"{v:8.4g}"
+        text = (f"{v[0]:8.3f} {v[1]:8.3f}" if isinstance(v, list)
+                else f"{v:>8s}" if isinstance(v, str) else f"{v:8.4g}")
         print(f"  {k:44s} {text}")
     res["phases"] = phases
     return res
@@ -329,11 +331,11 @@ opts = runner.RunOptions(config=@CFG@, end_s=@END@)
 conn = adapter.start(runner.sumo_arguments(files, opts), log_path="sumo.log")
 mark("SUMO start [SUMO]")
 catalog.conn = conn
-import numba; mark("import numba")
 lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
-mark("listener start")
+mark("listener start (loads the compiled loops)")
+T["compiled loops"] = lis._kernels.source if lis.fused else "numpy"
 conn.step(); mark("SUMO step 1 [SUMO]")
-lis.step(); mark("listener step 1 (loads compiled code)")
+lis.step(); mark("listener step 1")
 n_sumo = n_lis = 0.0
 steps = 0
 while conn.running():
@@ -346,9 +348,13 @@ from roadload.cli.run import write_book_reports
 import roadload.io.reports; mark("import reports (pandas, pyarrow)")
 write_book_reports(lis, "report", status="complete", end_time_s=lis.time_s, source="run")
 mark("reports written")
-beyond = [k for k in T if "[SUMO]" not in k and "cold" not in k and not k.startswith("steps")]
-T["start-up and end beyond SUMO (warm cache)"] = [sum(T[k][0] for k in beyond),
-                                                  sum(T[k][1] for k in beyond)]
+beyond = [k for k in T if "[SUMO]" not in k and "cold" not in k and not k.startswith("steps")
+          and isinstance(T[k], list)]
+ends = ("finish, close", "import reports (pandas, pyarrow)", "reports written")
+for name, keys in (("start-up beyond SUMO (warm cache)", [k for k in beyond if k not in ends]),
+                   ("end beyond SUMO", [k for k in beyond if k in ends]),
+                   ("start-up and end beyond SUMO (warm cache)", beyond)):
+    T[name] = [sum(T[k][0] for k in keys), sum(T[k][1] for k in keys)]
 T["per step: SUMO [ms]"] = 1e3 * n_sumo / max(steps, 1)
 T["per step: listener [ms]"] = 1e3 * n_lis / max(steps, 1)
 T["per step: listener / SUMO"] = n_lis / n_sumo if n_sumo else float("nan")
@@ -392,16 +398,35 @@ print(json.dumps(T))
 """
 
 
+AOT = r"""
+import json, time
+import numpy
+cpu = time.process_time
+c = cpu(); from roadload.physics import aot; k = aot.load_aot()
+print(json.dumps({"load of the ahead-of-time module, digest checked [s CPU]": cpu() - c}))
+"""
+
+
 def numba_costs(cfg: Path, end: float, out_dir: Path) -> dict:
-    """numba's import and the first call of each compiled function (which loads its
-    cached machine code; the first of the process also sets up numba's compiler), in a
-    fresh process over a whole run."""
+    """What the compiled loops cost a process: the ahead-of-time module's load (what a run
+    does, :mod:`roadload.physics.aot`), and for comparison numba's import and the first
+    call of each of its compiled functions (``ROADLOAD_KERNEL=jit``: loads its cached
+    machine code; the first of the process also sets up numba's compiler), in fresh
+    processes over a whole run."""
+    out = {}
+    p = subprocess.run([sys.executable, "-c", AOT], capture_output=True, text=True,
+                       cwd=str(out_dir))
+    out.update(json.loads(p.stdout.strip().splitlines()[-1]) if p.returncode == 0
+               else {"ahead-of-time module": p.stderr[-300:]})
     code = NUMBA.replace("@CFG@", repr(str(cfg))).replace("@END@", repr(float(end)))
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=str(out_dir))
+                       cwd=str(out_dir), env=dict(os.environ, ROADLOAD_KERNEL="jit"))
     if p.returncode != 0:
-        return {"error": p.stderr[-600:]}
-    return json.loads(p.stdout.strip().splitlines()[-1])
+        out["numba error"] = p.stderr[-600:]
+        return out
+    out.update({f"numba (ROADLOAD_KERNEL=jit): {k}": v
+                for k, v in json.loads(p.stdout.strip().splitlines()[-1]).items()})
+    return out
 
 
 def main(argv=None) -> int:
@@ -441,7 +466,7 @@ def main(argv=None) -> int:
         else:
             res = profile(cfg, end, tmp)
             res["numba"] = numba_costs(cfg, end, tmp)
-            print("numba, in a fresh process:")
+            print("the compiled loops, in fresh processes:")
             for k, v in res["numba"].items():
                 print(f"  {k}: {v}")
         if a.json:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import subprocess
 
+import numpy as np
 import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
@@ -179,3 +180,66 @@ def test_wind_needs_the_heading_and_agrees_with_run(scenario, tmp_path):
     a, b = vehicles(tmp_path / "run"), vehicles(tmp_path / "out")
     assert ((b.loc[a.index, "aero_wh"] - a["aero_wh"]).abs() / a["aero_wh"]).max() < 1e-6
     assert (a["aero_wh"] > vehicles(d / "run").loc[a.index, "aero_wh"]).all()  # a head wind
+
+
+@pytest.mark.parametrize("case", ["default", "sumo-compat+trace", "wind", "flat", "mmpevem"])
+def test_the_compiled_replay_books_what_the_numpy_replay_books(scenario, tmp_path, case):
+    """The replay books each time step with the listener's compiled loop (default) or with
+    the NumPy step: every total of every vehicle and edge and every trace row the same,
+    to the last bit (the FCD's teleports included; a network without elevation; MMPEVEM
+    drivetrains on hilltown's heavy traffic)."""
+    from numpy.testing import assert_array_equal
+
+    from roadload.io.net import lane_index
+    from roadload.physics.constants import SUMO_COMPAT
+    from roadload.sim.fcd import replay
+    from roadload.sim.runner import VTypeCatalog
+
+    d, cfg = scenario
+    net, vfile, fcd = d / "hill.net.xml", d / "hill.rou.xml", d / "plain.parquet"
+    kw = {}
+    if case == "sumo-compat+trace":
+        kw = dict(settings=SUMO_COMPAT, trace=("car0", "stuck"))
+    elif case == "wind":
+        fcd = d / "run-fcd.xml"
+        kw = dict(wind_speed_mps=7.0, wind_from_deg=300.0)
+    elif case == "flat":
+        flat = hill_scenario(tmp_path / "flat", with_z=False)
+        net, vfile, fcd = flat.parent / "hill.net.xml", flat.parent / "hill.rou.xml", \
+            tmp_path / "flat.parquet"
+        p = subprocess.run([binary("sumo"), "-c", str(flat), "--fcd-output", str(fcd),
+                            "--fcd-output.acceleration", "--no-step-log"],
+                           capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+    elif case == "mmpevem":
+        import mmpevem_sumo as ms
+
+        ms.build(tmp_path, ["VW_ID3", "Citroen_e-C4"], depart_until_s=40.0)
+        mcfg = ms.write_config(tmp_path, 0.5, 150.0)
+        fcd = tmp_path / "mmpevem.parquet"
+        p = subprocess.run([binary("sumo"), "-c", str(mcfg), "--fcd-output", str(fcd),
+                            "--fcd-output.acceleration", "--no-step-log"],
+                           capture_output=True, text=True, cwd=tmp_path)
+        assert p.returncode == 0, p.stderr
+        from roadload.sim.runner import read_sumocfg
+
+        files = read_sumocfg(mcfg)
+        net, vfile = files.net_file, [*files.route_files, *files.additional_files]
+    df = read_fcd(fcd)
+    lanes = lane_index(net)
+    out = {}
+    for compiled in (True, False):
+        catalog = VTypeCatalog(vfile if isinstance(vfile, list) else [vfile])
+        r = replay(df, lanes, catalog, compiled=compiled, **kw)
+        assert (r.book._kernels is not None) == compiled
+        meta, totals = r.book.vehicle_totals()
+        out[compiled] = (meta, totals, r.book.edges.floats.copy(), r.book.traces())
+    (ma, ta, ea, tra), (mb, tb, eb, trb) = out[True], out[False]
+    assert len(ma) >= 4 and ma == mb
+    for k in ta:
+        assert_array_equal(ta[k], tb[k], err_msg=k)
+    assert_array_equal(ea, eb)
+    if case == "sumo-compat+trace":
+        assert len(tra["vehicle_id"]) > 100
+    for k in tra:
+        assert_array_equal(np.asarray(tra[k]), np.asarray(trb[k]), err_msg=k)

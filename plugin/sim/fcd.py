@@ -217,10 +217,22 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None):
     return first, tele, ~first & ~tele
 
 
+def _compiled(book: EnergyBook) -> bool:
+    """Whether the book's compiled loops load (:func:`roadload.physics.aot.load`)."""
+    try:
+        book._load_kernels()
+    except ImportError as exc:
+        log.info("FCD replay: the compiled step is not available (%s): the NumPy step, "
+                 "which gives the same results more slowly", exc)
+        return False
+    return True
+
+
 def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
            settings: ModelSettings = DEFAULT_SETTINGS, wind_speed_mps: float = 0.0,
            wind_from_deg: float = 0.0, grade_source: str = "lanes", rolling_factor=None,
-           trace=(), route_of=None, exact_climb: bool | None = None) -> FcdResult:
+           trace=(), route_of=None, exact_climb: bool | None = None,
+           compiled: bool = True) -> FcdResult:
     """Run the road-load model over FCD rows (from :func:`read_fcd`).
 
     Parameters
@@ -239,6 +251,11 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
     exact_climb : bool, optional
         As for :class:`roadload.sim.book.EnergyBook`; the climb of a step starts from the
         vehicle's previous row (its insertion row, the row where a teleport ended).
+    compiled : bool
+        Book each time step with the compiled loop
+        (:meth:`roadload.sim.book.EnergyBook.account_compiled`, what the step listener
+        runs; default) or with the NumPy step
+        (:meth:`~roadload.sim.book.EnergyBook.account`); the two give the same reports.
     """
     if grade_source == "sumo" and "slope_deg" not in df.columns:
         raise UserError("--grade-source sumo needs the FCD's 'slope' attribute")
@@ -255,6 +272,7 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
     n = len(df)
     if n == 0:
         return FcdResult(book, "complete", 0.0, dt, 0, 0)
+    compiled = _compiled(book) if compiled else False
     code, uniq = pd.factorize(df["vehicle_id"], sort=False)
     first, tele, counted = row_flags(df, dt, code)
     ids = np.asarray(uniq, dtype=object)
@@ -314,14 +332,20 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
         cr = cr[slot_of_code[code[cr]] >= 0]
         if cr.size:
             slots = slot_of_code[code[cr]]
-            va = book.gather(slots)
             mask = is_traced[code[cr]] if is_traced is not None else None
-            book.account(t, slots, va, speed[cr], accel[cr], lane_code[cr], pos[cr],
-                         angle_deg=None if angle is None else angle[cr],
-                         slope_deg=None if slope is None else slope[cr], trace_mask=mask,
-                         ids=list(ids[code[cr]]) if mask is not None else None,
-                         lane_ids=list(lane_names[lane_of_row[cr]]) if mask is not None
-                         else None)
+            kw = dict(angle_deg=None if angle is None else angle[cr],
+                      slope_deg=None if slope is None else slope[cr],
+                      ids=list(ids[code[cr]]) if mask is not None else None,
+                      lane_ids=list(lane_names[lane_of_row[cr]]) if mask is not None
+                      else None)
+            if compiled:
+                book.account_compiled(t, slots, book.slot_types[slots], speed[cr],
+                                      accel[cr], lane_code[cr], pos[cr],
+                                      trace_idx=None if mask is None else np.flatnonzero(mask),
+                                      **kw)
+            else:
+                book.account(t, slots, book.gather(slots), speed[cr], accel[cr],
+                             lane_code[cr], pos[cr], trace_mask=mask, **kw)
         fr = rows[first[rows]]
         if fr.size:
             vcodes = code[fr]
