@@ -2,8 +2,8 @@
 
 Usage::
 
-    python bench/bench_command.py run CFG.sumocfg [--end S] [--pairs 5] [--battery]
-    python bench/bench_command.py grid [--end 600] [--pairs 5] [--battery]
+    python bench/bench_command.py run CFG.sumocfg [--end S] [--pairs 5] [--battery] [--paired]
+    python bench/bench_command.py grid [--end 600] [--pairs 5] [--battery] [--paired]
     python bench/bench_command.py fcd CFG.sumocfg [--end S] [--pairs 5]
     python bench/bench_command.py profile CFG.sumocfg [--end S]
 
@@ -36,6 +36,13 @@ reports equal B's (all but the wall time).
 After one untimed run of each kind, the kinds run in rounds, in an order that rotates from round to round (A B C, B C A,
 C A B, ...); the ratio B/A (and C/A) of each round is formed from runs a minute apart,
 and the median and range over the rounds are reported, for wall and for CPU time.
+
+``--paired`` (run, grid) runs each other kind at the same time as A instead, one per core,
+so that the two see the host's load at the same moment; their ratio is the round's (on
+this VM single runs of the same command scatter by up to 1.5x from minute to minute,
+while the two runs of a pair share that state). Each process's CPU time is its own
+(``os.wait4``). The two contend for the shared cache and memory, which slows both;
+the ratio is then that of two commands on a busy machine.
 
 ``grid`` builds the hilly grid of ``bench/bench_plugin.py`` (``netgenerate`` 12×12,
 rolling hills of ±12 m, one EV every 0.25 s) and writes a ``.sumocfg`` for it.
@@ -133,6 +140,75 @@ def rounds(kinds: dict, n: int, label: str) -> dict:
     return times
 
 
+def together(cmds: dict) -> dict:
+    """Start the commands (name -> (argv, env)) at once, one per core, and return each
+    one's (wall s, CPU s) from its start to its exit (``os.wait4``: its own rusage)."""
+    procs, t0, out = {}, {}, {}
+    for k, (cmd, env) in cmds.items():
+        t0[k] = time.perf_counter()
+        procs[k] = subprocess.Popen([str(c) for c in cmd], stdout=subprocess.DEVNULL,
+                                    stderr=subprocess.PIPE, env=env)
+    by_pid = {p.pid: k for k, p in procs.items()}
+    while by_pid:
+        pid, status, ru = os.wait4(-1, 0)
+        k = by_pid.pop(pid, None)
+        if k is None:
+            continue
+        wall = time.perf_counter() - t0[k]
+        procs[k].returncode = os.waitstatus_to_exitcode(status)
+        if procs[k].returncode != 0:
+            raise SystemExit(f"failed ({procs[k].returncode}): {cmds[k][0]}\n"
+                             f"{procs[k].stderr.read().decode(errors='replace')}")
+        out[k] = (wall, ru.ru_utime + ru.ru_stime)
+    return out
+
+
+def paired_rounds(kinds: dict, n: int, label: str, base: str) -> dict:
+    """``--paired``: each other kind runs at the same time as ``base``, the two on the
+    two cores, so that both see the host's load at the same moment (this VM's runs
+    scatter by up to 1.5x from minute to minute, while the two of a pair are within a few
+    per cent of each other); the pairs of a round in rotating order, which process starts
+    first alternating; with B0 also B beside B0. Returns per kind the times of its runs
+    beside ``base`` and per pair the ratios (``ratios["B/A"]`` = list of (wall, CPU) of
+    B over the A beside it)."""
+    others = [k for k in kinds if k != base]
+    # (kind, reference) pairs: every kind beside the base; B beside B0 (before/after)
+    pairs = [(k, base) for k in others] + ([("B", "B0")] if "B0" in kinds else [])
+    times = {k: [] for k in kinds}
+    ratios = {f"{k}/{ref}": [] for k, ref in pairs}
+    for k, ref in pairs:  # warm: file caches
+        together({ref: (kinds[ref]("warm"), ENV.get(ref)), k: (kinds[k]("warm"), ENV.get(k))})
+    for r in range(n):
+        order = pairs[r % len(pairs):] + pairs[:r % len(pairs)]
+        row = []
+        for j, (k, ref) in enumerate(order):
+            pair = [(ref, kinds[ref](f"{r}{k}")), (k, kinds[k](f"{r}{ref}") if ref != base
+                                                    else kinds[k](r))]
+            got = together({name: (cmd, ENV.get(name))
+                            for name, cmd in (pair if (r + j) % 2 == 0 else pair[::-1])})
+            if ref == base:
+                times[base].append(got[base])
+                times[k].append(got[k])
+            ratios[f"{k}/{ref}"].append((got[k][0] / got[ref][0], got[k][1] / got[ref][1]))
+            row.append(f"{k} {got[k][0]:6.2f} s ({got[k][1]:6.2f} cpu) with {ref} "
+                       f"{got[ref][0]:6.2f} s ({got[ref][1]:6.2f} cpu)")
+        print(f"{label} round {r + 1}/{n}: " + ";  ".join(row), flush=True)
+    return {"times": times, "ratios": ratios}
+
+
+def paired_report(res: dict, base: str) -> dict:
+    out = {}
+    for k, v in res["times"].items():
+        print(f"  {k}: wall {_summary([w for w, _ in v])} s; CPU {_summary([c for _, c in v])} s")
+        out[k] = {"wall_s": [w for w, _ in v], "cpu_s": [c for _, c in v]}
+    for name, rr in res["ratios"].items():
+        rw, rc = [w for w, _ in rr], [c for _, c in rr]
+        print(f"  {name}, each against the run beside it: wall {_summary(rw)}; "
+              f"CPU {_summary(rc)}")
+        out[name] = {"wall": rw, "cpu": rc}
+    return out
+
+
 def report(times: dict, base: str) -> dict:
     out = {}
     for k, v in times.items():
@@ -151,7 +227,7 @@ def report(times: dict, base: str) -> dict:
 
 
 def bench_run(cfg: Path, end: float, pairs: int, battery: bool, out_dir: Path,
-              baseline: Path | None = None) -> dict:
+              baseline: Path | None = None, paired: bool = False) -> dict:
     out_dir.mkdir(parents=True, exist_ok=True)
     end_s = repr(float(end))
     kinds = {
@@ -171,7 +247,8 @@ def bench_run(cfg: Path, end: float, pairs: int, battery: bool, out_dir: Path,
     if _has_battery_param(cfg):
         print("  note: a vType of the configuration has the param has.battery.device=true, so "
               "SUMO's battery device runs in A too (C adds nothing)")
-    res = report(rounds(kinds, pairs, "run"), "A")
+    res = (paired_report(paired_rounds(kinds, pairs, "run", "A"), "A") if paired
+           else report(rounds(kinds, pairs, "run"), "A"))
     summary = json.loads((out_dir / "run0" / "summary.json").read_text())
     print(f"  (B: {summary['vehicles']} EVs, end {summary['end_time_s']} s)")
     if baseline is not None:
@@ -441,6 +518,9 @@ def main(argv=None) -> int:
     ap.add_argument("--baseline", default=None, metavar="DIR",
                     help="also B0: roadload run with PYTHONPATH=DIR (another version's "
                          "package tree), and check that its reports are B's")
+    ap.add_argument("--paired", action="store_true",
+                    help="run and grid: each kind at the same time as A, one per core "
+                         "(the two see the host's load at the same moment)")
     a = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench-command-"))
     try:
@@ -460,7 +540,7 @@ def main(argv=None) -> int:
                 ap.error("the configuration has no end: give --end")
         if a.mode in ("run", "grid"):
             res = bench_run(cfg, end, a.pairs, a.battery, tmp,
-                            Path(a.baseline).resolve() if a.baseline else None)
+                            Path(a.baseline).resolve() if a.baseline else None, a.paired)
         elif a.mode == "fcd":
             res = bench_fcd(cfg, end, a.pairs, tmp)
         else:
