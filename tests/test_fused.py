@@ -20,6 +20,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from roadload.elevation.lane_index import LaneIndex
 from roadload.io import vtypes
 from roadload.physics import aot
+from roadload.physics.accounting import INT_COLUMNS
 from roadload.physics.constants import DEFAULT_SETTINGS, MODEL_NOTES_SUMO_RULE, SUMO_COMPAT
 from roadload.sim.book import EnergyBook
 from roadload.sim.listener import LANE_CHECK_EVERY, LANE_END_MARGIN_M, RoadLoadListener
@@ -135,7 +136,8 @@ def drive(settings, *, steps=25, n=40, wind=0.0, grade_source="lanes", roll=Fals
 
 def assert_same(ref: EnergyBook, cmp_: EnergyBook):
     assert_allclose(cmp_.table.floats, ref.table.floats, rtol=RTOL, atol=1e-9)
-    assert_array_equal(cmp_.table.ints, ref.table.ints)
+    counted = [k for k, c in enumerate(INT_COLUMNS) if c != "piece"]  # piece: a hint
+    assert_array_equal(cmp_.table.ints[:, counted], ref.table.ints[:, counted])
     assert_array_equal(cmp_.table.depleted, ref.table.depleted)
     for name in ("battery_j", "wheel_j", "distance_m", "time_s"):
         assert_allclose(getattr(cmp_.edges, name), getattr(ref.edges, name), rtol=RTOL,
@@ -445,3 +447,42 @@ def test_compiled_listener_runs_the_mmpevem_drivetrain_as_the_numpy_listener(tmp
     for col in trn:
         if col not in ("vehicle_id", "lane_id"):
             assert_allclose(trc[col], trn[col], rtol=1e-9, atol=1e-6, err_msg=col)
+
+
+def test_the_lookup_finds_the_same_piece_from_any_hint():
+    """The compiled lane-index lookup starts from the vehicle's last piece (a hint kept in
+    the slot table); from no hint, a hint before, at or after the right piece, on
+    another lane or out of range it finds the same piece, and so the same grade,
+    curvature and elevation, bit for bit: the binary search's answer."""
+    from pathlib import Path
+
+    from roadload.io.net import lane_index
+    from roadload.physics import kernel
+
+    net = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown" / "hilltown.net.xml"
+    checked = 0
+    for index in (lanes(), lane_index(net)):
+        checked += _hints_agree(kernel, index)
+    assert checked > 40_000
+
+
+def _hints_agree(kernel, index) -> int:
+    book_ = EnergyBook(index, params, 1.0)
+    book_._load_kernels()
+    lr, pr = book_._lane_rows, book_._piece_rows
+    rng = np.random.default_rng(3)
+    n_lanes = lr.shape[0]
+    checked = 0
+    for _ in range(3000):
+        c = int(rng.integers(n_lanes))
+        first, end = int(lr[c, 3]), int(lr[c, 4])
+        pos = float(rng.uniform(-1.0, lr[c, 1] / max(lr[c, 0], 1e-9) + 1.0))
+        ref = kernel._road_at(c, pos, lr, pr, -1)
+        j = ref[4]
+        for hint in {-1, first, j, j - 1, j - 3, j - 7, j + 1, end - 1, end, first - 1,
+                     int(rng.integers(pr.shape[0])), pr.shape[0] + 5}:
+            got = kernel._road_at(c, pos, lr, pr, hint)
+            assert got == ref or (np.isnan(got[3]) and np.isnan(ref[3]) and
+                                  got[:3] == ref[:3] and got[4] == ref[4]), (c, pos, hint)
+            checked += 1
+    return checked

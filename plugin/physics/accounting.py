@@ -60,7 +60,8 @@ DRIVETRAIN_COUNTS = COUNT_FIELDS[-6:]
 STATE_FIELDS = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
                 "depleted_pos_m",
                 "z_prev_m")  # road elevation under the vehicle at its last step seen (NaN: unknown)
-INT_STATE_FIELDS = ("depleted_edge", "edge")
+INT_STATE_FIELDS = ("depleted_edge", "edge",
+                    "piece")  # the lane-index piece of its last compiled lookup (a hint; −1: none)
 #: Column order of :attr:`SlotTable.floats` and :attr:`SlotTable.ints`.
 FLOAT_COLUMNS = ENERGY_FIELDS + STATE_FIELDS
 INT_COLUMNS = COUNT_FIELDS + INT_STATE_FIELDS
@@ -90,6 +91,10 @@ class SlotTable:
         Edge code where it ran out (−1 if never).
     edge : numpy.ndarray of int
         Edge code the vehicle is accounted on now (−1 before its first counted step).
+    piece : numpy.ndarray of int
+        The row of the lane index's piece table that the compiled step found under the
+        vehicle last (:func:`roadload.physics.kernel.step_account`): where its next
+        lookup starts. Only a hint: any value gives the same result.
     """
 
     #: A freshly opened slot's rows (:attr:`floats`, :attr:`ints`): accumulators and
@@ -174,7 +179,8 @@ class SlotTable:
         slots = np.asarray(slots, dtype=np.int64)
         f, i = self.floats[slots], self.ints[slots]
         out = {name: f[:, k] for k, name in enumerate(FLOAT_COLUMNS) if name != "z_prev_m"}
-        out.update({name: i[:, k] for k, name in enumerate(INT_COLUMNS) if name != "edge"})
+        out.update({name: i[:, k] for k, name in enumerate(INT_COLUMNS)
+                    if name not in ("edge", "piece")})
         out["depleted"] = self.depleted[slots]
         return out
 

@@ -103,8 +103,8 @@ CORE_DIGEST = hashlib.sha256((inspect.getsource(core) + inspect.getsource(drivet
         "depleted_pos_m", "z_prev_m"))
 (_MOTOR_LOSS, _GEAR_LOSS, _BATTERY_LOSS, _DEFICIT) = (FLOAT_COLUMNS.index(c) for c in (
     "motor_loss_j", "gear_loss_j", "battery_loss_j", "traction_deficit_j"))
-_STEPS, _SLIPS, _DEPL_EDGE, _EDGE = (INT_COLUMNS.index(c) for c in (
-    "steps", "slip_steps", "depleted_edge", "edge"))
+_STEPS, _SLIPS, _DEPL_EDGE, _EDGE, _PIECE = (INT_COLUMNS.index(c) for c in (
+    "steps", "slip_steps", "depleted_edge", "edge", "piece"))
 _TORQUE_LIM, _POWER_LIM, _REC_TORQUE_LIM, _REC_POWER_LIM, _MAP_UNDEF, _SUMO_NAN = (
     INT_COLUMNS.index(c) for c in (
         "torque_limit_steps", "power_limit_steps", "recuperation_torque_limit_steps",
@@ -123,12 +123,13 @@ from roadload.physics.tables import (  # noqa: F401 (the tables' builders, re-ex
 
 
 @_jit
-def _road_at(c, pos, lanes, pieces):
-    """(sin θ, cos θ, κ, z) at lane code ``c``, lane position ``pos``
+def _road_at(c, pos, lanes, pieces, hint):
+    """(sin θ, cos θ, κ, z, piece) at lane code ``c``, lane position ``pos``
     (:meth:`roadload.elevation.lane_index.LaneIndex.lookup` for one vehicle; unknown lane:
-    (0, 1, 0, NaN))."""
+    (0, 1, 0, NaN, −1)). ``hint``: a piece row to start from (the vehicle's last, −1:
+    none); the piece found is the same whatever it is."""
     if c < 0 or c >= lanes.shape[0]:
-        return 0.0, 1.0, 0.0, np.nan
+        return 0.0, 1.0, 0.0, np.nan, -1
     off = min(pos * lanes[c, L_GEOMETRY], lanes[c, L_SHAPE_LENGTH])
     off = max(off, 0.0)
     key = lanes[c, L_BASE] + off
@@ -137,6 +138,16 @@ def _road_at(c, pos, lanes, pieces):
     lo = int(lanes[c, L_FIRST])
     end = int(lanes[c, L_END])
     hi = end
+    if lo <= hint < end and pieces[hint, P_KEY] <= key:
+        # from the last piece forward (a standing vehicle stays on it, a moving one
+        # passes a few in a step): the stations do not decrease within a lane, so the
+        # last point at or before key is at or after the hint
+        lo = hint + 1
+        for _ in range(4):
+            if lo >= end or pieces[lo, P_KEY] > key:
+                hi = lo
+                break
+            lo += 1
     while lo < hi:
         mid = (lo + hi) >> 1
         if pieces[mid, P_KEY] <= key:
@@ -149,14 +160,14 @@ def _road_at(c, pos, lanes, pieces):
     kappa += pieces[j, P_KAPPA]
     z = pieces[j, P_SIN] * along
     z += pieces[j, P_Z]
-    return pieces[j, P_SIN], pieces[j, P_COS], kappa, z
+    return pieces[j, P_SIN], pieces[j, P_COS], kappa, z, lo - 1
 
 
 @_jit
 def elevations(code, pos, lanes, pieces, out):
     """Road elevation at each (lane code, lane position) into ``out`` (NaN: unknown). [m]"""
     for i in range(code.shape[0]):
-        out[i] = _road_at(code[i], pos[i], lanes, pieces)[3]
+        out[i] = _road_at(code[i], pos[i], lanes, pieces, -1)[3]
 
 
 def _step_account(digest=CORE_DIGEST):
@@ -212,7 +223,8 @@ def _step_account(digest=CORE_DIGEST):
             if flat:
                 sg, cg, kappa, z = 0.0, 1.0, 0.0, np.nan
             else:
-                sg, cg, kappa, z = _road_at(c, pos[i], lanes, pieces)
+                sg, cg, kappa, z, piece = _road_at(c, pos[i], lanes, pieces, si[s, _PIECE])
+                si[s, _PIECE] = piece
             if grade_given:
                 sg = sin_in[i]
                 cg = cos_in[i]
@@ -419,7 +431,7 @@ def open_join(slots, tix, speed, code, pos, traced, n0,
         cs_pos[j] = pos[k]
         cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
         if seen:
-            sf[s, _Z_PREV] = _road_at(c, pos[k], lanes, pieces)[3]
+            sf[s, _Z_PREV] = _road_at(c, pos[k], lanes, pieces, -1)[3]
 
 
 @_jit
