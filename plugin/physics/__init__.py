@@ -7,5 +7,6 @@
 :mod:`~roadload.physics.vehicle` (vehicle parameters as arrays over vehicles),
 :mod:`~roadload.physics.step` (one step for all vehicles),
 :mod:`~roadload.physics.accounting` (per-vehicle and per-edge energy tables) and
-:mod:`~roadload.physics.kernel` (the same step compiled by numba).
+:mod:`~roadload.physics.kernel` (the same step compiled by numba; ahead of time at
+installation by :mod:`~roadload.physics.aot`).
 """

@@ -2,12 +2,12 @@
 
 :mod:`roadload.physics.kernel` compiles the listener's per-step loops with numba on
 their first call (from numba's cache after the first run). Even from the cache that costs
-every process about 0.6 s of CPU: numba's import (0.2–0.3 s) and the set-up of its code
-generator on the first call (0.4 s), more than a 1,800-step city run spends in the loops
-in a quarter of its steps. So the installation also compiles the same functions ahead of
-time, with numba's ``numba.pycc``, into the extension module
-``roadload.physics._kernel_aot`` (``setup.py``'s ``build_ext``): importing it takes under
-a millisecond and needs neither numba nor LLVM.
+every process 0.6–0.9 s of CPU: numba's import (0.2–0.45 s) and the set-up of its code
+generator on the first call (0.4 s), and LLVM adds about 165 MB to the process. So the
+installation also compiles the same functions ahead of time, with ``numba.pycc``, into
+the extension module ``roadload.physics._kernel_aot`` (``setup.py``'s ``build_ext``):
+loading it, with the digest check below, takes about 0.03 s and needs neither numba nor
+LLVM.
 
 :func:`load` gives the loops to the listener and the book:
 
@@ -123,7 +123,8 @@ def _checked(fn, name: str, args):
     of dimensions and C order. numba.pycc's wrappers convert arrays without that check (an
     array of another dtype would be read as the signature's: wrong numbers, or a crash),
     where numba's dispatcher would compile another version. About 4 µs a call for
-    :func:`step_account`'s 28 arrays (against 1–2 ms for the call on a city)."""
+    :func:`step_account`'s 28 arrays (against about 0.3 ms for the call on the Berlin
+    city)."""
     import numpy as np
 
     spec = _array_args(args)
@@ -132,8 +133,8 @@ def _checked(fn, name: str, args):
     def call(*a):
         for i, dtype, ndim in spec:
             x = a[i]
-            if (x.__class__ is not nd or x.dtype is not dtype or x.ndim != ndim
-                    or not x.flags.c_contiguous):
+            if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
+                    or x.ndim != ndim or not x.flags.c_contiguous):
                 raise TypeError(f"roadload.physics.{MODULE}.{name}: argument {i} must be a "
                                 f"C-contiguous {ndim}-d {dtype} array, not "
                                 f"{getattr(x, 'dtype', type(x).__name__)!s} "
@@ -168,7 +169,8 @@ def load_aot():
     built, now = mod.source_digest(), source_digest()
     if built != now:
         raise ImportError(f"roadload.physics.{MODULE} was built from other physics source "
-                          f"(digest {built:x}, now {now:x}): reinstall to rebuild it")
+                          f"(digest {built:x}, now {now:x}): reinstall, or python -m "
+                          "roadload.physics.aot, to rebuild it")
     return _namespace(mod, "aot")
 
 

@@ -30,7 +30,10 @@ have named columns (:data:`TYPE_COLUMNS`, :data:`LANE_COLUMNS`, :data:`PIECE_COL
 
 No simulator here; numba compiles each function on its first call and caches the
 machine code next to its source file (or in numba's user-wide cache), so only the first
-run after an installation pays the compilation (a few seconds).
+run after an installation pays the compilation (a few seconds). Runs normally do not
+import this module at all: the installation compiles the same functions ahead of time
+(:mod:`roadload.physics.aot`), and numba at run time is the fallback and the reference
+the tests hold that module to.
 """
 
 from __future__ import annotations
@@ -44,6 +47,13 @@ from numba import njit
 
 from roadload.physics import core, drivetrain
 from roadload.physics.accounting import FLOAT_COLUMNS, INT_COLUMNS, EdgeTable
+from roadload.physics.tables import (  # noqa: F401 (the tables' builders, re-exported)
+    LANE_COLUMNS, PIECE_COLUMNS, TYPE_COLUMNS, L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY,
+    L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH, P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN,
+    P_STATION, P_THETA, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA, T_CRR, T_ETA_GEAR, T_ETA_PROP,
+    T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS, T_MAP, T_MASS, T_MASS_H_OVER_L,
+    T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC, T_P_MAX, T_P_REC, T_RADIUS, T_RES,
+    T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K, lane_rows, piece_rows, type_columns)
 
 _JIT = dict(nogil=True, error_model="numpy")
 
@@ -112,14 +122,6 @@ _TORQUE_LIM, _POWER_LIM, _REC_TORQUE_LIM, _REC_POWER_LIM, _MAP_UNDEF, _SUMO_NAN 
 # columns of roadload.physics.accounting.EdgeTable's per-edge rows
 _E_BATTERY, _E_WHEEL, _E_DISTANCE, _E_TIME = (EdgeTable.COLUMNS.index(c) for c in (
     "battery_j", "wheel_j", "distance_m", "time_s"))
-
-from roadload.physics.tables import (  # noqa: F401 (the tables' builders, re-exported)
-    LANE_COLUMNS, PIECE_COLUMNS, TYPE_COLUMNS, L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY,
-    L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH, P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN,
-    P_STATION, P_THETA, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA, T_CRR, T_ETA_GEAR, T_ETA_PROP,
-    T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS, T_MAP, T_MASS, T_MASS_H_OVER_L,
-    T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC, T_P_MAX, T_P_REC, T_RADIUS, T_RES,
-    T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K, lane_rows, piece_rows, type_columns)
 
 
 @_jit

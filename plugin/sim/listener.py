@@ -17,11 +17,12 @@ Per step, for all vehicles at once:
    (``lane_reads``);
 3. the step's physics and accounting for all vehicles, by the stepper chosen at
    construction: :class:`CompiledStepper` (default), one compiled pass over the
-   vehicles (:func:`roadload.physics.kernel.step_account`, numba): the lane-index lookup
-   for grade and vertical curvature, the functions of :mod:`roadload.physics.core` (road
+   vehicles (:func:`roadload.physics.kernel.step_account`, compiled ahead of time at
+   installation or by numba at run time, :mod:`roadload.physics.aot`): the lane-index
+   lookup for grade and vertical curvature, the functions of :mod:`roadload.physics.core` (road
    load, wheel loads, traction, power) and the accounting of
    :mod:`roadload.physics.accounting` (per vehicle, per edge, state of charge); or
-   :class:`NumpyStepper` (``fused=False``, or numba missing), the same functions on
+   :class:`NumpyStepper` (``fused=False``, or no compiled loops), the same functions on
    arrays (:meth:`roadload.sim.book.EnergyBook.account`, the FCD path's code). The
    tests hold the two equal.
 
@@ -82,7 +83,7 @@ class _ComputeSet:
         self.capacity = 0
         self.cols: dict[str, np.ndarray] = {}
         self.moved = 0  # vehicles moved into holes since the last sort()
-        self.kernels = None  # roadload.physics.aot.load(), when the listener runs the compiled loops
+        self.kernels = None  # roadload.physics.aot.load(), with the compiled loops
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
@@ -179,8 +180,8 @@ class NumpyStepper:
     :meth:`~roadload.sim.book.EnergyBook.account`, the lane-position rules of
     ``lane_reads="on-change"`` written with arrays, departures through
     :meth:`~roadload.sim.book.EnergyBook.depart` and the listener's join. Used where
-    numba is not available (or with ``fused=False``); it gives the same results as
-    :class:`CompiledStepper`, more slowly."""
+    the compiled loops are not available (or with ``fused=False``); it gives the same
+    results as :class:`CompiledStepper`, more slowly."""
 
     compiled = False
 
@@ -258,7 +259,8 @@ class CompiledStepper(NumpyStepper):
     (the default): the book's :meth:`~roadload.sim.book.EnergyBook.account_compiled`,
     :func:`~roadload.physics.kernel.advance_positions`, :func:`~roadload.physics.kernel.strays`,
     :func:`~roadload.physics.kernel.check_rereads` and the departures in one pass
-    (:func:`~roadload.physics.kernel.open_join`). Raises ImportError where numba is missing."""
+    (:func:`~roadload.physics.kernel.open_join`). Raises ImportError where neither the
+    ahead-of-time module nor numba is available."""
 
     compiled = True
 
@@ -390,7 +392,8 @@ class RoadLoadListener(EnergyBook):
         :mod:`roadload.physics.kernel` (default, :class:`CompiledStepper`), or with NumPy
         array operations (:class:`NumpyStepper`; what :mod:`roadload.sim.fcd` uses; the
         tests hold the two equal). Both give the same reports; the compiled loops take
-        a fraction of the time per step. Without numba the NumPy step runs.
+        a fraction of the time per step. Without the compiled loops (neither the
+        ahead-of-time module nor numba) the NumPy step runs.
 
     Attributes
     ----------
@@ -443,7 +446,7 @@ class RoadLoadListener(EnergyBook):
         if fused:
             try:
                 self.stepper = CompiledStepper(self)
-            except ImportError as exc:  # numba missing or broken on this platform
+            except ImportError as exc:  # no ahead-of-time module, numba missing or broken
                 log.warning("the compiled step is not available (%s): running the NumPy "
                             "step, which gives the same results more slowly", exc)
 
