@@ -467,6 +467,8 @@ def test_the_lookup_finds_the_same_piece_from_any_hint():
 
 
 def _hints_agree(kernel, index) -> int:
+    from roadload.physics import tables
+
     book_ = EnergyBook(index, params, 1.0)
     book_._load_kernels()
     lr, pr = book_._lane_rows, book_._piece_rows
@@ -475,8 +477,9 @@ def _hints_agree(kernel, index) -> int:
     checked = 0
     for _ in range(3000):
         c = int(rng.integers(n_lanes))
-        first, end = int(lr[c, 3]), int(lr[c, 4])
-        pos = float(rng.uniform(-1.0, lr[c, 1] / max(lr[c, 0], 1e-9) + 1.0))
+        first, end = int(lr[c, tables.L_FIRST]), int(lr[c, tables.L_END])
+        length = lr[c, tables.L_SHAPE_LENGTH] / max(lr[c, tables.L_GEOMETRY], 1e-9)
+        pos = float(rng.uniform(-1.0, length + 1.0))
         ref = kernel._road_at(c, pos, lr, pr, -1)
         j = ref[4]
         for hint in {-1, first, j, j - 1, j - 3, j - 7, j + 1, end - 1, end, first - 1,
