@@ -81,8 +81,8 @@ def test_a_run_imports_no_numba(tmp_path):
 
 @pytest.mark.sumo
 def test_ahead_of_time_and_numba_runs_give_the_same_bits(tmp_path, monkeypatch):
-    """hilltown's test demand with wind (head- and cross-wind terms) and SUMO's slope
-    read too: every total of every vehicle and edge equal to the last bit."""
+    """hilltown's test demand with wind (head- and cross-wind terms): every total of every
+    vehicle and edge equal to the last bit."""
     from roadload.sim.runner import RunOptions, run
 
     cfg = ROOT / "sumo_scenarios" / "hilltown" / "hilltown_test.sumocfg"
