@@ -37,12 +37,12 @@ After one untimed run of each kind, the kinds run in rounds, in an order that ro
 C A B, ...); the ratio B/A (and C/A) of each round is formed from runs a minute apart,
 and the median and range over the rounds are reported, for wall and for CPU time.
 
-``--paired`` (run, grid) runs each other kind at the same time as A instead, one per core,
-so that the two see the host's load at the same moment; their ratio is the round's (on
-this VM single runs of the same command scatter by up to 1.5x from minute to minute,
-while the two runs of a pair share that state). Each process's CPU time is its own
-(``os.wait4``). The two contend for the shared cache and memory, which slows both;
-the ratio is then that of two commands on a busy machine.
+``--paired`` (run, grid) runs each other kind at the same time as A instead, one per core
+(and B beside B0), so that the two see the host's load at the same moment; their ratio is
+the round's. Each process's CPU time is its own (``os.wait4``). The two contend for the
+shared cache and memory, which slows both: the ratio is then that of two commands on a
+busy machine. (On this VM, where single runs scatter by up to 1.5x from minute to
+minute, the pairs' ratios scattered about as much as the rotating rounds'.)
 
 ``grid`` builds the hilly grid of ``bench/bench_plugin.py`` (``netgenerate`` 12×12,
 rolling hills of ±12 m, one EV every 0.25 s) and writes a ``.sumocfg`` for it.
@@ -143,11 +143,12 @@ def rounds(kinds: dict, n: int, label: str) -> dict:
 def together(cmds: dict) -> dict:
     """Start the commands (name -> (argv, env)) at once, one per core, and return each
     one's (wall s, CPU s) from its start to its exit (``os.wait4``: its own rusage)."""
-    procs, t0, out = {}, {}, {}
+    procs, t0, err, out = {}, {}, {}, {}
     for k, (cmd, env) in cmds.items():
+        err[k] = tempfile.TemporaryFile()  # not a pipe: SUMO's warnings could fill one
         t0[k] = time.perf_counter()
         procs[k] = subprocess.Popen([str(c) for c in cmd], stdout=subprocess.DEVNULL,
-                                    stderr=subprocess.PIPE, env=env)
+                                    stderr=err[k], env=env)
     by_pid = {p.pid: k for k, p in procs.items()}
     while by_pid:
         pid, status, ru = os.wait4(-1, 0)
@@ -157,9 +158,12 @@ def together(cmds: dict) -> dict:
         wall = time.perf_counter() - t0[k]
         procs[k].returncode = os.waitstatus_to_exitcode(status)
         if procs[k].returncode != 0:
+            err[k].seek(0)
             raise SystemExit(f"failed ({procs[k].returncode}): {cmds[k][0]}\n"
-                             f"{procs[k].stderr.read().decode(errors='replace')}")
+                             f"{err[k].read()[-2000:].decode(errors='replace')}")
         out[k] = (wall, ru.ru_utime + ru.ru_stime)
+    for f in err.values():
+        f.close()
     return out
 
 
