@@ -200,11 +200,18 @@ def paired_rounds(kinds: dict, n: int, label: str, base: str) -> dict:
     return {"times": times, "ratios": ratios}
 
 
-def paired_report(res: dict, base: str) -> dict:
+def _kind_times(times: dict) -> dict:
+    """Print and return each kind's wall and CPU times (median and range)."""
     out = {}
-    for k, v in res["times"].items():
-        print(f"  {k}: wall {_summary([w for w, _ in v])} s; CPU {_summary([c for _, c in v])} s")
-        out[k] = {"wall_s": [w for w, _ in v], "cpu_s": [c for _, c in v]}
+    for k, v in times.items():
+        wall, cpu = [w for w, _ in v], [c for _, c in v]
+        print(f"  {k}: wall {_summary(wall)} s; CPU {_summary(cpu)} s")
+        out[k] = {"wall_s": wall, "cpu_s": cpu}
+    return out
+
+
+def paired_report(res: dict, base: str) -> dict:
+    out = _kind_times(res["times"])
     for name, rr in res["ratios"].items():
         rw, rc = [w for w, _ in rr], [c for _, c in rr]
         print(f"  {name}, each against the run beside it: wall {_summary(rw)}; "
@@ -214,12 +221,7 @@ def paired_report(res: dict, base: str) -> dict:
 
 
 def report(times: dict, base: str) -> dict:
-    out = {}
-    for k, v in times.items():
-        wall = [w for w, _ in v]
-        cpu = [c for _, c in v]
-        print(f"  {k}: wall {_summary(wall)} s; CPU {_summary(cpu)} s")
-        out[k] = {"wall_s": wall, "cpu_s": cpu}
+    out = _kind_times(times)
     for k in times:
         if k == base:
             continue

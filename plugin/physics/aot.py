@@ -37,6 +37,7 @@ compiling another version (:func:`_checked`: numba.pycc's own wrappers do not ch
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import logging
 import os
@@ -94,9 +95,11 @@ def _physics_files() -> list[Path]:
     return sorted(p for p in here.glob("*.py"))
 
 
+@functools.lru_cache(maxsize=None)
 def source_digest() -> int:
     """A 63-bit digest of the source of every module of :mod:`roadload.physics` (what the
-    loops are compiled from, their tables' columns included), by file name and content."""
+    loops are compiled from, their tables' columns included), by file name and content;
+    read once a process (every book of a sweep worker's runs checks it)."""
     h = hashlib.blake2b(digest_size=8)
     for p in _physics_files():
         h.update(p.name.encode() + b"\0" + p.read_bytes() + b"\0")
@@ -147,16 +150,12 @@ def _checked(fn, name: str, args):
 
 
 def _namespace(mod, source: str):
-    from roadload.physics import tables
-
     if source == "aot":
         fns = {name: _checked(getattr(mod, name), name, args)
                for name, (_, args) in SIGNATURES.items()}
     else:
         fns = {name: getattr(mod, name) for name in SIGNATURES}
     ns = types.SimpleNamespace(**fns)
-    ns.type_columns, ns.lane_rows, ns.piece_rows = (
-        tables.type_columns, tables.lane_rows, tables.piece_rows)
     ns.source = source
     return ns
 

@@ -25,7 +25,7 @@ compiled with numba:
 The physics has one definition, :mod:`roadload.physics.core`; the tests hold the loops
 equal to the NumPy step and accounting (tests/test_fused.py, to 1e-12), which
 :class:`roadload.sim.book.EnergyBook` uses for the FCD path. The tables the loops read
-have named columns (:data:`TYPE_COLUMNS`, :data:`LANE_COLUMNS`, :data:`PIECE_COLUMNS`,
+have named columns (:mod:`roadload.physics.tables`: ``TYPE_COLUMNS``, ``LANE_COLUMNS``, ``PIECE_COLUMNS``,
 :data:`roadload.physics.accounting.FLOAT_COLUMNS` ...), indexed by the constants below.
 
 No simulator here; numba compiles each function on its first call and caches the
@@ -47,13 +47,12 @@ from numba import njit
 
 from roadload.physics import core, drivetrain
 from roadload.physics.accounting import FLOAT_COLUMNS, INT_COLUMNS, EdgeTable
-from roadload.physics.tables import (  # noqa: F401 (the tables' builders, re-exported)
-    LANE_COLUMNS, PIECE_COLUMNS, TYPE_COLUMNS, L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY,
-    L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH, P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN,
-    P_STATION, P_THETA, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA, T_CRR, T_ETA_GEAR, T_ETA_PROP,
-    T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS, T_MAP, T_MASS, T_MASS_H_OVER_L,
-    T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC, T_P_MAX, T_P_REC, T_RADIUS, T_RES,
-    T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K, lane_rows, piece_rows, type_columns)
+from roadload.physics.tables import (  # the tables' columns, compile-time constants
+    L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY, L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH,
+    P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN, P_STATION, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA,
+    T_CRR, T_ETA_GEAR, T_ETA_PROP, T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS,
+    T_MAP, T_MASS, T_MASS_H_OVER_L, T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC,
+    T_P_MAX, T_P_REC, T_RADIUS, T_RES, T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K)
 
 _JIT = dict(nogil=True, error_model="numpy")
 
@@ -181,10 +180,10 @@ def _step_account(digest=CORE_DIGEST):
             cross,
             # settings: g, ½ρ, cos θ on rolling, SUMO's rule, P_aux before η, surfaces
             g, half_rho, rolling_cos, rule_sumo, aux_before, have_roll_factor,
-            # the vTypes' parameters (:func:`type_columns`, :data:`TYPE_COLUMNS`) and the
+            # the vTypes' parameters (tables.type_columns, TYPE_COLUMNS) and the
             # MMPEVEM loss maps (roadload.physics.drivetrain.MapStack's arrays)
             tp, drive_code, map_n, map_n_len, map_m, map_m_len, map_loss,
-            # the lanes and the lane index's pieces (:func:`lane_rows`, :func:`piece_rows`)
+            # the lanes and the lane index's pieces (tables.lane_rows, tables.piece_rows)
             lanes, pieces,
             # per slot: roadload.physics.accounting.SlotTable's rows (with the elevation
             # at the previous step)

@@ -23,6 +23,7 @@ from roadload.physics.battery import BatteryPower, state_of_charge
 from roadload.physics.constants import DEFAULT_SETTINGS, ModelSettings
 from roadload.errors import UserError
 from roadload.physics.drivetrain import map_rows
+from roadload.physics import tables
 from roadload.physics.step import drivetrain_step, evaluate_step, step_kinematics
 from roadload.physics.forces import wind_components
 from roadload.physics.vehicle import VehicleArrays, VehicleParams
@@ -498,12 +499,12 @@ class EnergyBook:
         return tuple(cols[c][idx] for c in DRIVETRAIN_TRACE_COLUMNS)
 
     def _types_for_kernel(self):
-        """The vTypes' parameters as :func:`roadload.physics.kernel.type_columns` (cached per set of
+        """The vTypes' parameters as :func:`roadload.physics.tables.type_columns` (cached per set of
         vTypes)."""
         arrays, cols, drive = self._type_table
         if arrays is not self._type_arrays:
             arrays = self._type_arrays
-            cols = self._kernels.type_columns(arrays)
+            cols = tables.type_columns(arrays)
             drive = np.ascontiguousarray(arrays.drive_code, dtype=np.int8)
             self._type_table = (arrays, cols, drive)
         return cols, drive
@@ -625,6 +626,18 @@ class EnergyBook:
             self._scratch_arrays = (f, i)
         return f[:n], i[:n]
 
+    def load_compiled(self) -> bool:
+        """Load the compiled loops for :meth:`account_compiled`; False (and an INFO line)
+        where neither the ahead-of-time module nor numba is available, and the NumPy
+        :meth:`account` is then the way to book a step."""
+        try:
+            self._load_kernels()
+        except ImportError as exc:
+            log.info("the compiled step is not available (%s): the NumPy step, which "
+                     "gives the same results more slowly", exc)
+            return False
+        return True
+
     def _load_kernels(self) -> None:
         """The compiled loops (:func:`roadload.physics.aot.load`: built ahead of time at
         installation, else numba's, imported here on the first compiled step) and the
@@ -633,11 +646,10 @@ class EnergyBook:
             return
         from roadload.physics import aot
 
-        kernels = aot.load()
-        self._kernels = kernels
-        self._lane_rows = kernels.lane_rows(self.lanes, self.edge_codes.lane_edge,
-                                            self.edge_codes.internal, self._roll_factor)
-        self._piece_rows = kernels.piece_rows(self.lanes)
+        self._kernels = aot.load()
+        self._lane_rows = tables.lane_rows(self.lanes, self.edge_codes.lane_edge,
+                                           self.edge_codes.internal, self._roll_factor)
+        self._piece_rows = tables.piece_rows(self.lanes)
         self._type_table = (None, None, None)  # (VehicleArrays, columns, drive codes)
         self._static_args = None
         self._no_float = np.zeros(0)

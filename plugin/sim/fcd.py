@@ -217,17 +217,6 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None):
     return first, tele, ~first & ~tele
 
 
-def _compiled(book: EnergyBook) -> bool:
-    """Whether the book's compiled loops load (:func:`roadload.physics.aot.load`)."""
-    try:
-        book._load_kernels()
-    except ImportError as exc:
-        log.info("FCD replay: the compiled step is not available (%s): the NumPy step, "
-                 "which gives the same results more slowly", exc)
-        return False
-    return True
-
-
 def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
            settings: ModelSettings = DEFAULT_SETTINGS, wind_speed_mps: float = 0.0,
            wind_from_deg: float = 0.0, grade_source: str = "lanes", rolling_factor=None,
@@ -272,7 +261,7 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
     n = len(df)
     if n == 0:
         return FcdResult(book, "complete", 0.0, dt, 0, 0)
-    compiled = _compiled(book) if compiled else False
+    compiled = compiled and book.load_compiled()
     code, uniq = pd.factorize(df["vehicle_id"], sort=False)
     first, tele, counted = row_flags(df, dt, code)
     ids = np.asarray(uniq, dtype=object)
