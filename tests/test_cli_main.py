@@ -60,3 +60,21 @@ def test_a_sub_command_imports_only_itself(name):
     others -= SHARED.get(name, set())
     assert own in got["modules"]
     assert not others & set(got["modules"])
+
+
+def test_main_in_a_process_leaves_the_logging_as_it_found_it(capsys):
+    """`main()` called within a process (a test, a notebook) sets up its stderr messages
+    for the command only: the root logger's handlers and level afterwards are the ones
+    before, so no handler is left bound to a stream that is gone (it printed "Logging
+    error" tracebacks into later tests' output)."""
+    import logging
+
+    from roadload.cli.main import main
+
+    root = logging.getLogger()
+    before = root.handlers[:], root.level
+    assert main(["vehicles"]) == 0
+    assert "roadload: INFO: vType" in capsys.readouterr().err  # the command's own messages
+    assert (root.handlers, root.level) == before
+    assert main(["-q", "run", "--end", "-1"]) == 2  # a user's mistake: the same
+    assert (root.handlers, root.level) == before

@@ -13,6 +13,7 @@ Ctrl-C exits with 130. Other exceptions are bugs and keep their tracebacks.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import logging
 import sys
@@ -73,35 +74,45 @@ def get_options(args=None) -> argparse.Namespace:
     return get_parser(_command_of(args)).parse_args(args)
 
 
-def _configure_logging(options) -> None:
+@contextlib.contextmanager
+def _logging_to_stderr(options):
+    """The command's messages on stderr as ``roadload: LEVEL: message`` (INFO; DEBUG with
+    ``-v``, WARNING with ``-q``), for as long as the command runs: the root logger's
+    handlers and level are put back afterwards, so that ``main()`` called within a
+    process (the tests, a notebook) leaves no handler bound to a stream that is gone."""
     level = logging.INFO
     if getattr(options, "verbose", False):
         level = logging.DEBUG
     elif getattr(options, "quiet", False):
         level = logging.WARNING
     root = logging.getLogger()
-    root.handlers[:] = []
+    saved = root.handlers[:], root.level
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(logging.Formatter("roadload: %(levelname)s: %(message)s"))
-    root.addHandler(handler)
+    root.handlers[:] = [handler]
     root.setLevel(level)
+    try:
+        yield
+    finally:
+        root.handlers[:] = saved[0]
+        root.setLevel(saved[1])
 
 
 def main(args=None) -> int:
     options = get_options(args)
-    _configure_logging(options)
-    if not options.command:
-        get_parser().print_help()
-        return 2
-    keep_freed_memory()
-    try:
-        return int(options._module.main(options) or 0)
-    except UserError as exc:
-        print(f"roadload: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("roadload: interrupted", file=sys.stderr)
-        return 130
+    with _logging_to_stderr(options):
+        if not options.command:
+            get_parser().print_help()
+            return 2
+        keep_freed_memory()
+        try:
+            return int(options._module.main(options) or 0)
+        except UserError as exc:
+            print(f"roadload: error: {exc}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("roadload: interrupted", file=sys.stderr)
+            return 130
 
 
 if __name__ == "__main__":  # pragma: no cover
