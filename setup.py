@@ -1,12 +1,18 @@
-"""The one build step that pyproject.toml cannot say: the compiled loops ahead of time.
+"""The build steps that pyproject.toml cannot say: two optional extension modules.
 
-Everything else about the package is in pyproject.toml. This adds the extension module
-``roadload.physics._kernel_aot``: the listener's per-step loops
-(plugin/physics/kernel.py) compiled by numba.pycc at installation, so that a run does
-not import numba (plugin/physics/aot.py says why and how). numba and NumPy come from
-``[build-system] requires``; a C compiler and the Python headers are needed. Where the
-compilation fails the installation goes on without the module (a warning says why), and
-the package compiles the loops with numba at run time as before.
+Everything else about the package is in pyproject.toml. This adds
+
+- ``roadload.physics._kernel_aot``: the listener's per-step loops
+  (plugin/physics/kernel.py) compiled by numba.pycc at installation, so that a run does
+  not import numba (plugin/physics/aot.py says why and how). numba and NumPy come from
+  ``[build-system] requires``; a C compiler and the Python headers are needed.
+- ``roadload.sim._sumo_reads`` (Linux): the adapter's bulk reads of vehicle state
+  through libsumo's C++ API (plugin/sim/_sumo_reads.cpp; roadload.sim.adapter says
+  why); a C++ compiler and the Python headers are needed, SUMO's are not.
+
+Where a compilation fails the installation goes on without that module (a warning says
+why): the package then compiles the loops with numba at run time, and reads through
+libsumo's Python getters, with the same results.
 """
 
 import importlib.util
@@ -18,6 +24,7 @@ from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
 AOT = "roadload.physics._kernel_aot"
+READS = "roadload.sim._sumo_reads"
 
 
 def _source_package():
@@ -51,4 +58,10 @@ class BuildKernel(build_ext):
         print(f"built {AOT} -> {target}")
 
 
-setup(ext_modules=[Extension(AOT, sources=[])], cmdclass={"build_ext": BuildKernel})
+EXTENSIONS = [Extension(AOT, sources=[])]
+if sys.platform.startswith("linux"):  # libsumo's C++ names as g++/libstdc++ spell them
+    EXTENSIONS.append(Extension(READS, sources=["plugin/sim/_sumo_reads.cpp"], language="c++",
+                                extra_compile_args=["-std=c++17", "-O2"], libraries=["dl"],
+                                optional=True))
+
+setup(ext_modules=EXTENSIONS, cmdclass={"build_ext": BuildKernel})

@@ -1,0 +1,150 @@
+"""The bulk reads through libsumo's C++ API (roadload.sim._sumo_reads, built at installation
+by setup.py; roadload.sim.adapter's notes): there, the very values of libsumo's Python
+getters, SUMO's errors as libsumo raises them, and a run that gives the same bits either
+way."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numpy.testing import assert_array_equal
+
+from roadload.errors import UserError
+from roadload.sim import adapter
+from roadload.sim.runner import RunOptions, read_sumocfg, run, sumo_arguments
+
+ROOT = Path(__file__).resolve().parents[1]
+HILLTOWN = ROOT / "sumo_scenarios" / "hilltown" / "hilltown_test.sumocfg"
+
+pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
+                                reason="the module is built on Linux only (setup.py)")
+
+
+def test_the_installation_built_the_module():
+    """`pip install` (setup.py's build_ext) compiled it (an editable install builds it in
+    place with `pip install -e .`): without it every read falls back to SWIG's getters."""
+    from roadload.sim import _sumo_reads
+
+    assert callable(_sumo_reads.bind) and callable(_sumo_reads.read)
+
+
+@pytest.fixture
+def hilltown():
+    files = read_sumocfg(HILLTOWN)
+    conn = adapter.start(sumo_arguments(files, RunOptions(config=HILLTOWN, end_s=400.0)))
+    try:
+        yield conn
+    finally:
+        conn.close()
+
+
+@pytest.mark.sumo
+def test_bulk_reads_are_libsumos_own_values(hilltown, monkeypatch):
+    """Every vehicle, every step of 400 s of hilltown (hills, so slopes and angles vary):
+    speed, acceleration, lane position, angle and slope through the C++ functions equal
+    libsumo's Python getters to the last bit, in any order of the ids."""
+    conn = hilltown
+    monkeypatch.setenv("ROADLOAD_READS", "cpp")
+    bulk = adapter._bulk_getters(conn)
+    monkeypatch.setenv("ROADLOAD_READS", "swig")
+    swig = adapter._bulk_getters(conn)
+    v = conn.api.vehicle
+    getters = [getattr(v, m) for m in adapter.BULK_GETTERS]
+    rng = np.random.default_rng(3)
+    compared = 0
+    while conn.running():
+        conn.step()
+        ids = list(v.getIDList())
+        rng.shuffle(ids)
+        for get, b, s in zip(getters, bulk, swig):
+            got = b(ids)
+            assert got.dtype == np.float64 and got.shape == (len(ids),)
+            assert_array_equal(got, np.array([get(i) for i in ids], dtype=float))
+            assert_array_equal(got, s(ids))
+        compared += len(ids)
+    assert compared > 5000
+    assert bulk[0]([]).shape == (0,)
+
+
+@pytest.mark.sumo
+def test_sumo_errors_are_raised_as_libsumo_raises_them(hilltown):
+    """An unknown id: libsumo.TraCIException with SUMO's message (what the listener's
+    "removed between steps" path catches), and the next read works."""
+    conn = hilltown
+    for _ in range(60):
+        conn.step()
+    ids = list(conn.api.vehicle.getIDList())
+    assert ids
+    (speed, *_rest) = adapter._bulk_getters(conn)
+    with pytest.raises(conn.api.TraCIException, match="Vehicle 'no-such-car' is not known"):
+        speed(ids + ["no-such-car"])
+    try:
+        conn.api.vehicle.getSpeed("no-such-car")
+    except conn.api.TraCIException as exc:
+        swig_message = str(exc)
+    with pytest.raises(conn.api.TraCIException) as info:
+        speed(["no-such-car"])
+    assert str(info.value) == swig_message
+    assert adapter.is_sumo_error(info.value)
+    assert_array_equal(speed(ids), [conn.api.vehicle.getSpeed(i) for i in ids])
+
+
+def test_bad_arguments_are_refused():
+    from roadload.sim import _sumo_reads
+
+    with pytest.raises(TypeError):
+        _sumo_reads.read(0, "not a list", np.empty(3))
+    with pytest.raises(OSError, match="not loaded"):
+        _sumo_reads.bind("/no/such/libsumo.so", RuntimeError, ["getSpeed"])
+
+
+@pytest.mark.sumo
+def test_bad_arguments_with_a_bound_module(hilltown):
+    from roadload.sim import _sumo_reads
+
+    adapter._bulk_getters(hilltown)  # binds
+    with pytest.raises(ValueError, match="float64 buffer"):
+        _sumo_reads.read(0, ["a", "b"], np.empty(1))
+    with pytest.raises(ValueError, match="float64 buffer"):
+        _sumo_reads.read(0, ["a"], np.empty(1, dtype=np.int32))
+    with pytest.raises(TypeError):
+        _sumo_reads.read(0, [1, 2], np.empty(2))
+    with pytest.raises(IndexError):
+        _sumo_reads.read(99, [], np.empty(0))
+    with pytest.raises(OSError, match="getNoSuchValue"):
+        _sumo_reads.bind(hilltown.api._libsumo.__file__, RuntimeError, ["getNoSuchValue"])
+
+
+@pytest.mark.sumo
+def test_the_choice_of_reads(hilltown, monkeypatch):
+    monkeypatch.setenv("ROADLOAD_READS", "fast")
+    with pytest.raises(UserError, match="ROADLOAD_READS='fast'"):
+        adapter._bulk_getters(hilltown)
+    monkeypatch.setenv("ROADLOAD_READS", "cpp")
+
+    class Traci:
+        backend = "traci"
+
+    with pytest.raises(UserError, match="need the libsumo backend"):
+        adapter._bulk_getters(Traci())
+
+
+@pytest.mark.sumo
+def test_runs_read_either_way_give_the_same_bits(monkeypatch):
+    """hilltown's test demand with wind (so angles are read too): every total of every
+    vehicle and edge equal to the last bit with the C++ reads and with SWIG's getters."""
+    out = {}
+    for kind in ("cpp", "swig"):
+        monkeypatch.setenv("ROADLOAD_READS", kind)
+        r = run(RunOptions(config=HILLTOWN, end_s=300.0, wind_speed_mps=6.0,
+                           wind_from_deg=250.0, progress=False))
+        meta, totals = r.listener.vehicle_totals()
+        out[kind] = (meta, totals, r.listener.edges.floats.copy())
+    (mc, tc, ec), (ms, ts, es) = out["cpp"], out["swig"]
+    assert len(mc) > 20 and mc == ms
+    for k in tc:
+        assert_array_equal(tc[k], ts[k], err_msg=k)
+    assert_array_equal(ec, es)
