@@ -6,8 +6,8 @@ Everything else about the package is in pyproject.toml. This adds
   (plugin/physics/kernel.py) compiled by numba.pycc at installation, so that a run does
   not import numba (plugin/physics/aot.py says why and how). numba and NumPy come from
   ``[build-system] requires``; a C compiler and the Python headers are needed.
-- ``roadload.sim._sumo_reads`` (Linux): the adapter's bulk reads of vehicle state
-  through libsumo's C++ API (plugin/sim/_sumo_reads.cpp; roadload.sim.adapter says
+- ``roadload.sim._sumo_direct`` (Linux): the adapter's bulk reads of vehicle state
+  through libsumo's C++ API (plugin/sim/_sumo_direct.cpp; roadload.sim.adapter says
   why); a C++ compiler and the Python headers are needed, SUMO's are not.
 
 Where a compilation fails the installation goes on without that module (a warning says
@@ -24,7 +24,7 @@ from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
 AOT = "roadload.physics._kernel_aot"
-READS = "roadload.sim._sumo_reads"
+READS = "roadload.sim._sumo_direct"
 
 
 def _source_package():
@@ -60,7 +60,7 @@ class BuildKernel(build_ext):
 
 EXTENSIONS = [Extension(AOT, sources=[])]
 if sys.platform.startswith("linux"):  # libsumo's C++ names as g++/libstdc++ spell them
-    EXTENSIONS.append(Extension(READS, sources=["plugin/sim/_sumo_reads.cpp"], language="c++",
+    EXTENSIONS.append(Extension(READS, sources=["plugin/sim/_sumo_direct.cpp"], language="c++",
                                 extra_compile_args=["-std=c++17", "-O2"], libraries=["dl"],
                                 optional=True))
 

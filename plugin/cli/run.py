@@ -107,6 +107,7 @@ def comma_list(text: str) -> tuple:
 
 def main(options) -> int:
     from roadload.io import figures
+    from roadload.sim.perf import import_in_background
     from roadload.sim.runner import RunOptions, resolve_scenario, run
 
     settings = settings_from_options(options)
@@ -129,6 +130,8 @@ def main(options) -> int:
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
                        backend=options.backend)
+    # the report modules (pandas) load on the other core while SUMO steps
+    import_in_background("roadload.io.reports", *(["matplotlib"] if fig_vehicle else []))
     result = run(ropts)
     path = write_run_reports(result, out, fig_vehicle)
     summary = json.loads((path / "summary.json").read_text())

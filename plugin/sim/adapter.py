@@ -36,7 +36,7 @@ Bulk reads through libsumo's C++ API
 ------------------------------------
 A SWIG getter costs about twice SUMO's own work for the value: the Python call, the id
 turned into a ``std::string``, a Python float built. The extension module
-``roadload.sim._sumo_reads`` (plugin/sim/_sumo_reads.cpp, built at installation on
+``roadload.sim._sumo_direct`` (plugin/sim/_sumo_direct.cpp, built at installation on
 Linux) calls the same C++ functions of libsumo's public API
 (``libsumo::Vehicle::getSpeed(const std::string&)`` and the other float getters, found
 by name in the libsumo module already loaded: the same simulation) for a whole list of
@@ -170,15 +170,26 @@ class Connection:
         self.log_path = log_path
         self._capture = capture
         self._closed = False
+        self._direct = False  # roadload.sim._sumo_direct, bound on first use (direct())
+        self._step = None  # the step function (Connection.step)
+        self._attached = set()  # ids of listeners attached to the backend's step
 
     def _guard(self):
         return self._capture if self._capture is not None else contextlib.nullcontext()
 
     def step(self) -> None:
-        """Advance one simulation step; SUMO errors become :class:`UserError`."""
+        """Advance one simulation step; SUMO errors become :class:`UserError`.
+
+        With libsumo, SUMO computes the step with Python's GIL released where
+        :func:`direct` binds (its module notes), unless a listener is attached to
+        libsumo's own step (:func:`attach_listener`), which libsumo's Python step calls.
+        """
+        if self._step is None:
+            mod = direct(self) if self.backend == "libsumo" and not self._attached else None
+            self._step = mod.step if mod is not None else self.api.simulationStep
         try:
             with self._guard():
-                self.api.simulationStep()
+                self._step()
         except _error_types() as exc:
             raise self.error(exc, "the simulation failed") from None
 
@@ -362,11 +373,16 @@ def attach_listener(conn: Connection, listener) -> int:
 
     bridge = _Bridge(listener)
     listener._sumo_bridge = bridge  # keep the SWIG director alive
-    return conn.api.addStepListener(bridge)
+    listener_id = conn.api.addStepListener(bridge)
+    conn._attached.add(listener_id)
+    conn._step = None  # the backend's own step, which calls its listeners
+    return listener_id
 
 
 def detach_listener(conn: Connection, listener_id: int) -> None:
     conn.api.removeStepListener(listener_id)
+    conn._attached.discard(listener_id)
+    conn._step = None
 
 
 # ------------------------------------------------------------------ batched reads
@@ -415,45 +431,57 @@ def _getters(conn: Connection, domain: str, methods) -> tuple:
     return tuple(getattr(api, m) for m in methods)
 
 
-READS = ("auto", "cpp", "swig")
+DIRECT = ("auto", "direct", "swig")
 #: The float getters of libsumo.vehicle that the bulk reads call (their C++ names).
 BULK_GETTERS = ("getSpeed", "getAcceleration", "getLanePosition", "getAngle", "getSlope")
 
 
-def _bulk_getters(conn: Connection, methods=BULK_GETTERS):
-    """For each of ``methods`` (float getters of ``libsumo.vehicle``) a function of a list of
-    ids that returns their values as a float array: through ``roadload.sim._sumo_reads``
-    (libsumo's C++ functions, module notes) where it binds, else SWIG's getters mapped over
-    the ids. ``ROADLOAD_READS`` chooses (module notes)."""
-    choice = os.environ.get("ROADLOAD_READS", "auto").strip().lower() or "auto"
-    if choice not in READS:
-        raise UserError(f"environment variable ROADLOAD_READS={choice!r}: expected "
-                        f"{', '.join(READS)}")
-    if conn.backend == "libsumo" and choice != "swig":
+def direct(conn: Connection):
+    """``roadload.sim._sumo_direct`` bound to ``conn``'s libsumo (module notes: bulk reads
+    of :data:`BULK_GETTERS`, SUMO's step without the GIL), or None: traci, the module not
+    built, or libsumo without the functions (an INFO line says why). Bound once a
+    connection. ``ROADLOAD_LIBSUMO`` chooses: ``auto`` (default), ``direct`` (the module,
+    else a :class:`UserError`), ``swig`` (libsumo's Python functions only)."""
+    if conn._direct is not False:
+        return conn._direct
+    choice = os.environ.get("ROADLOAD_LIBSUMO", "auto").strip().lower() or "auto"
+    if choice not in DIRECT:
+        raise UserError(f"environment variable ROADLOAD_LIBSUMO={choice!r}: expected "
+                        f"{', '.join(DIRECT)}")
+    mod = None
+    if conn.backend != "libsumo":
+        if choice == "direct":
+            raise UserError("ROADLOAD_LIBSUMO=direct: needs the libsumo backend")
+    elif choice != "swig":
         try:
-            return _cpp_getters(conn, methods)
+            from roadload.sim import _sumo_direct as mod
+
+            raw = getattr(conn.api, "_libsumo", None)
+            if raw is None or not getattr(raw, "__file__", None):
+                raise ImportError("libsumo has no extension module file")
+            mod.bind(raw.__file__, conn.api.TraCIException, conn.api.FatalTraCIError,
+                     list(BULK_GETTERS))
         except (ImportError, OSError) as exc:
-            if choice == "cpp":
-                raise UserError(f"ROADLOAD_READS=cpp: the bulk reads are not available "
-                                f"({exc})") from None
-            log.info("vehicle reads: libsumo's Python getters (%s)", exc)
-    elif choice == "cpp":
-        raise UserError("ROADLOAD_READS=cpp: the bulk reads need the libsumo backend")
-
-    def mapped(get):
-        return lambda ids: np.fromiter(map(get, ids), float, len(ids))
-
-    return tuple(mapped(g) for g in _getters(conn, "vehicle", methods))
+            if choice == "direct":
+                raise UserError(f"ROADLOAD_LIBSUMO=direct: libsumo's C++ functions are not "
+                                f"available ({exc})") from None
+            log.info("libsumo through its Python functions only (%s)", exc)
+            mod = None
+    conn._direct = mod
+    return mod
 
 
-def _cpp_getters(conn: Connection, methods) -> tuple:
-    from roadload.sim import _sumo_reads
+def _bulk_getters(conn: Connection) -> tuple:
+    """For each of :data:`BULK_GETTERS` a function of a list of ids that returns their
+    values as a float array: one call of :func:`direct`'s module, else SWIG's getters
+    mapped over the ids."""
+    mod = direct(conn)
+    if mod is None:
+        def mapped(get):
+            return lambda ids: np.fromiter(map(get, ids), float, len(ids))
 
-    raw = getattr(conn.api, "_libsumo", None)
-    if raw is None or not getattr(raw, "__file__", None):
-        raise ImportError("libsumo has no extension module file")
-    _sumo_reads.bind(raw.__file__, conn.api.TraCIException, list(methods))
-    read = _sumo_reads.read
+        return tuple(mapped(g) for g in _getters(conn, "vehicle", BULK_GETTERS))
+    read = mod.read
 
     def bulk(k):
         def get(ids):
@@ -462,7 +490,7 @@ def _cpp_getters(conn: Connection, methods) -> tuple:
             return out
         return get
 
-    return tuple(bulk(k) for k in range(len(methods)))
+    return tuple(bulk(k) for k in range(len(BULK_GETTERS)))
 
 
 class StateReader:

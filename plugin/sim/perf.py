@@ -49,3 +49,43 @@ def keep_freed_memory(trim_threshold_bytes: int = 512 << 20,
     _done = ok
     log.debug("malloc thresholds %s", "raised" if ok else "unchanged")
     return ok
+
+
+#: The switch interval while :func:`import_in_background` imports: the main thread waits
+#: at most this long for the interpreter after each SUMO step. [s]
+BACKGROUND_SWITCH_INTERVAL_S = 0.0005
+
+
+def import_in_background(*modules: str):
+    """Import ``modules`` in a daemon thread, while the simulation runs. Returns the
+    thread.
+
+    With libsumo's step run without the GIL (:meth:`roadload.sim.adapter.Connection.step`)
+    the imports proceed on the other core while SUMO computes, so that the modules the
+    end of a run needs (pandas, for the reports: 0.3 s) are there when it comes. A later
+    ``import`` of the same module in the main thread waits for this one (Python's import
+    lock) and gets the same module. Errors are not raised here: the main thread's own
+    import raises them where they matter. Meanwhile the interpreter's switch interval is
+    :data:`BACKGROUND_SWITCH_INTERVAL_S`, so the main thread, back from a step, waits
+    for the interpreter at most that long (the default 5 ms would cost it up to 5 ms a
+    step); the interval is put back when the imports end.
+    """
+    import importlib
+    import threading
+
+    interval = sys.getswitchinterval()
+
+    def work():
+        try:
+            for name in modules:
+                try:
+                    importlib.import_module(name)
+                except Exception as exc:  # raised again by the main thread's import
+                    log.debug("background import of %s: %s", name, exc)
+        finally:
+            sys.setswitchinterval(interval)
+
+    sys.setswitchinterval(min(interval, BACKGROUND_SWITCH_INTERVAL_S))
+    thread = threading.Thread(target=work, name="roadload-imports", daemon=True)
+    thread.start()
+    return thread

@@ -1,4 +1,5 @@
-// roadload.sim._sumo_reads: one value of many vehicles per call, through libsumo's C++ API.
+// roadload.sim._sumo_direct: libsumo's C++ functions called directly: one value of many
+// vehicles per call, and SUMO's step with Python's GIL released.
 //
 // libsumo's Python getters (SWIG) read one value of one vehicle per call: the call itself
 // (arguments parsed, the id converted to a std::string, a Python float built) costs about
@@ -13,21 +14,32 @@
 // C++ ABI, hidden symbols) makes bind() raise OSError and the adapter keeps SWIG's
 // getters. SUMO's errors (an unknown vehicle) are raised as the exception class given to
 // bind() (libsumo.TraCIException), with SUMO's message, as SWIG's getters raise them.
+//
+// step(t) calls libsumo::Simulation::step(double), what libsumo.simulationStep calls, but
+// releases Python's GIL while SUMO computes (SWIG's wrapper holds it), so that another
+// Python thread can run meanwhile (roadload.cli.run imports the report modules during a
+// run). SUMO calls no Python in a step; no other thread may call libsumo meanwhile (the
+// package's threads do not).
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+#include <cxxabi.h>
 #include <dlfcn.h>
 
 #include <exception>
+#include <typeinfo>
 #include <string>
 #include <vector>
 
 namespace {
 
 typedef double (*DoubleGetter)(const std::string&);
+typedef void (*Step)(double);
 
 std::vector<DoubleGetter> getters;
+Step sumo_step = nullptr;  // libsumo::Simulation::step(double)
 PyObject* sumo_error = nullptr;  // the exception class for SUMO's errors
+PyObject* sumo_fatal = nullptr;  // ... and for libsumo::FatalTraCIError
 
 // libsumo::Vehicle::<name>(std::string const&), in the Itanium C++ ABI with libstdc++'s
 // std::__cxx11::basic_string (the ABI of g++ >= 5 and of the manylinux_2_28 wheels).
@@ -36,13 +48,16 @@ std::string mangled(const std::string& name) {
            "ERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE";
 }
 
-// bind(path, error_class, names) -> None: resolve libsumo::Vehicle::<name> for each of
-// names (in order: read(k, ...) uses the k-th) in the loaded module at path.
+// bind(path, error_class, fatal_class, names) -> None: resolve libsumo::Vehicle::<name>
+// for each of names (in order: read(k, ...) uses the k-th) and libsumo::Simulation::step
+// in the loaded module at path.
 PyObject* bind(PyObject*, PyObject* args) {
     const char* path;
     PyObject* error_class;
+    PyObject* fatal_class;
     PyObject* names;
-    if (!PyArg_ParseTuple(args, "sOO", &path, &error_class, &names)) return nullptr;
+    if (!PyArg_ParseTuple(args, "sOOO", &path, &error_class, &fatal_class, &names))
+        return nullptr;
     PyObject* seq = PySequence_Fast(names, "names must be a sequence of str");
     if (!seq) return nullptr;
     void* handle = dlopen(path, RTLD_NOW | RTLD_NOLOAD);
@@ -72,11 +87,20 @@ PyObject* bind(PyObject*, PyObject* args) {
         found.push_back(reinterpret_cast<DoubleGetter>(fn));
     }
     Py_DECREF(seq);
+    void* step = dlsym(handle, "_ZN7libsumo10Simulation4stepEd");
     dlclose(handle);  // drops our reference only: Python's import keeps the module loaded
+    if (!step) {
+        PyErr_Format(PyExc_OSError, "libsumo::Simulation::step(double) not found in %s", path);
+        return nullptr;
+    }
     getters.swap(found);
+    sumo_step = reinterpret_cast<Step>(step);
     Py_XDECREF(sumo_error);
+    Py_XDECREF(sumo_fatal);
     Py_INCREF(error_class);
+    Py_INCREF(fatal_class);
     sumo_error = error_class;
+    sumo_fatal = fatal_class;
     Py_RETURN_NONE;
 }
 
@@ -137,17 +161,51 @@ PyObject* read(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+// step(time) -> None: libsumo::Simulation::step(time) without the GIL.
+PyObject* step(PyObject*, PyObject* args) {
+    double time = 0.0;
+    if (!PyArg_ParseTuple(args, "|d", &time)) return nullptr;
+    if (!sumo_step || !sumo_error || !sumo_fatal) {
+        PyErr_SetString(PyExc_RuntimeError, "not bound");
+        return nullptr;
+    }
+    std::string error;
+    bool failed = false;
+    bool fatal = false;
+    Py_BEGIN_ALLOW_THREADS
+    try {
+        sumo_step(time);
+    } catch (const std::exception& e) {
+        error = e.what();
+        failed = true;
+        const std::type_info* type = abi::__cxa_current_exception_type();
+        fatal = type && std::string(type->name()) == "N7libsumo15FatalTraCIErrorE";
+    } catch (...) {
+        error = "unknown SUMO error";
+        failed = true;
+    }
+    Py_END_ALLOW_THREADS
+    if (failed) {
+        PyErr_SetString(fatal ? sumo_fatal : sumo_error, error.c_str());
+        return nullptr;
+    }
+    Py_RETURN_NONE;
+}
+
 PyMethodDef methods[] = {
     {"bind", bind, METH_VARARGS,
-     "bind(path, error_class, names): find libsumo::Vehicle::<name> in the loaded module"},
+     "bind(path, error_class, fatal_class, names): find libsumo's functions in the loaded "
+     "module"},
     {"read", read, METH_VARARGS,
      "read(k, ids, out): out[i] = the k-th bound getter of ids[i]"},
+    {"step", step, METH_VARARGS,
+     "step(time=0.0): libsumo::Simulation::step(time) with the GIL released"},
     {nullptr, nullptr, 0, nullptr}};
 
-PyModuleDef module = {PyModuleDef_HEAD_INIT, "_sumo_reads",
-                      "Bulk reads through libsumo's C++ API (roadload.sim.adapter).", -1,
+PyModuleDef module = {PyModuleDef_HEAD_INIT, "_sumo_direct",
+                      "libsumo's C++ functions called directly (roadload.sim.adapter).", -1,
                       methods, nullptr, nullptr, nullptr, nullptr};
 
 }  // namespace
 
-PyMODINIT_FUNC PyInit__sumo_reads(void) { return PyModule_Create(&module); }
+PyMODINIT_FUNC PyInit__sumo_direct(void) { return PyModule_Create(&module); }

@@ -1,7 +1,7 @@
-"""The bulk reads through libsumo's C++ API (roadload.sim._sumo_reads, built at installation
-by setup.py; roadload.sim.adapter's notes): there, the very values of libsumo's Python
-getters, SUMO's errors as libsumo raises them, and a run that gives the same bits either
-way."""
+"""libsumo's C++ functions called directly (roadload.sim._sumo_direct, built at installation
+by setup.py; roadload.sim.adapter's notes): there, bulk reads of the very values of
+libsumo's Python getters, SUMO's errors as libsumo raises them, SUMO's step without the
+GIL, and runs that give the same bits either way."""
 
 from __future__ import annotations
 
@@ -26,9 +26,9 @@ pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
 def test_the_installation_built_the_module():
     """`pip install` (setup.py's build_ext) compiled it (an editable install builds it in
     place with `pip install -e .`): without it every read falls back to SWIG's getters."""
-    from roadload.sim import _sumo_reads
+    from roadload.sim import _sumo_direct
 
-    assert callable(_sumo_reads.bind) and callable(_sumo_reads.read)
+    assert callable(_sumo_direct.bind) and callable(_sumo_direct.read)
 
 
 @pytest.fixture
@@ -47,9 +47,9 @@ def test_bulk_reads_are_libsumos_own_values(hilltown, monkeypatch):
     speed, acceleration, lane position, angle and slope through the C++ functions equal
     libsumo's Python getters to the last bit, in any order of the ids."""
     conn = hilltown
-    monkeypatch.setenv("ROADLOAD_READS", "cpp")
     bulk = adapter._bulk_getters(conn)
-    monkeypatch.setenv("ROADLOAD_READS", "swig")
+    assert adapter.direct(conn) is not None
+    conn._direct = None  # as without the module
     swig = adapter._bulk_getters(conn)
     v = conn.api.vehicle
     getters = [getattr(v, m) for m in adapter.BULK_GETTERS]
@@ -93,57 +93,95 @@ def test_sumo_errors_are_raised_as_libsumo_raises_them(hilltown):
 
 
 def test_bad_arguments_are_refused():
-    from roadload.sim import _sumo_reads
+    from roadload.sim import _sumo_direct
 
     with pytest.raises(TypeError):
-        _sumo_reads.read(0, "not a list", np.empty(3))
+        _sumo_direct.read(0, "not a list", np.empty(3))
     with pytest.raises(OSError, match="not loaded"):
-        _sumo_reads.bind("/no/such/libsumo.so", RuntimeError, ["getSpeed"])
+        _sumo_direct.bind("/no/such/libsumo.so", RuntimeError, RuntimeError, ["getSpeed"])
 
 
 @pytest.mark.sumo
 def test_bad_arguments_with_a_bound_module(hilltown):
-    from roadload.sim import _sumo_reads
+    from roadload.sim import _sumo_direct
 
     adapter._bulk_getters(hilltown)  # binds
     with pytest.raises(ValueError, match="float64 buffer"):
-        _sumo_reads.read(0, ["a", "b"], np.empty(1))
+        _sumo_direct.read(0, ["a", "b"], np.empty(1))
     with pytest.raises(ValueError, match="float64 buffer"):
-        _sumo_reads.read(0, ["a"], np.empty(1, dtype=np.int32))
+        _sumo_direct.read(0, ["a"], np.empty(1, dtype=np.int32))
     with pytest.raises(TypeError):
-        _sumo_reads.read(0, [1, 2], np.empty(2))
+        _sumo_direct.read(0, [1, 2], np.empty(2))
     with pytest.raises(IndexError):
-        _sumo_reads.read(99, [], np.empty(0))
+        _sumo_direct.read(99, [], np.empty(0))
     with pytest.raises(OSError, match="getNoSuchValue"):
-        _sumo_reads.bind(hilltown.api._libsumo.__file__, RuntimeError, ["getNoSuchValue"])
+        _sumo_direct.bind(hilltown.api._libsumo.__file__, RuntimeError, RuntimeError,
+                          ["getNoSuchValue"])
 
 
 @pytest.mark.sumo
-def test_the_choice_of_reads(hilltown, monkeypatch):
-    monkeypatch.setenv("ROADLOAD_READS", "fast")
-    with pytest.raises(UserError, match="ROADLOAD_READS='fast'"):
-        adapter._bulk_getters(hilltown)
-    monkeypatch.setenv("ROADLOAD_READS", "cpp")
+def test_the_choice(hilltown, monkeypatch):
+    """ROADLOAD_LIBSUMO: an unknown value is a user error (one line); direct with traci is
+    refused; swig binds nothing (SWIG's step and getters)."""
+    monkeypatch.setenv("ROADLOAD_LIBSUMO", "fast")
+    with pytest.raises(UserError, match="ROADLOAD_LIBSUMO='fast'"):
+        adapter.direct(hilltown)
+    monkeypatch.setenv("ROADLOAD_LIBSUMO", "direct")
 
     class Traci:
         backend = "traci"
+        _direct = False
 
-    with pytest.raises(UserError, match="need the libsumo backend"):
-        adapter._bulk_getters(Traci())
+    with pytest.raises(UserError, match="needs the libsumo backend"):
+        adapter.direct(Traci())
+    monkeypatch.setenv("ROADLOAD_LIBSUMO", "swig")
+    hilltown._direct = False
+    assert adapter.direct(hilltown) is None
+    hilltown.step()
+    assert hilltown._step == hilltown.api.simulationStep
 
 
 @pytest.mark.sumo
-def test_runs_read_either_way_give_the_same_bits(monkeypatch):
+def test_the_step_without_the_gil_is_sumos_step(hilltown):
+    """The direct step advances SUMO's clock as libsumo's does, and an attached listener
+    (called by libsumo's Python step) makes the connection use libsumo's step again."""
+    conn = hilltown
+    t0 = conn.time_s()
+    conn.step()
+    from roadload.sim import _sumo_direct
+
+    assert conn._step == _sumo_direct.step
+    assert conn.time_s() == t0 + conn.step_length_s()
+    calls = []
+
+    class Counter:
+        def step(self, t=0):
+            calls.append(t)
+            return True
+
+    lid = adapter.attach_listener(conn, Counter())
+    conn.step()
+    conn.step()
+    assert len(calls) == 2 and conn._step == conn.api.simulationStep
+    adapter.detach_listener(conn, lid)
+    conn.step()
+    assert len(calls) == 2 and conn._step == _sumo_direct.step
+    assert conn.time_s() == t0 + 4 * conn.step_length_s()
+
+
+@pytest.mark.sumo
+def test_runs_either_way_give_the_same_bits(monkeypatch):
     """hilltown's test demand with wind (so angles are read too): every total of every
-    vehicle and edge equal to the last bit with the C++ reads and with SWIG's getters."""
+    vehicle and edge equal to the last bit with libsumo's C++ functions (step and reads)
+    and with its Python functions only."""
     out = {}
-    for kind in ("cpp", "swig"):
-        monkeypatch.setenv("ROADLOAD_READS", kind)
+    for kind in ("direct", "swig"):
+        monkeypatch.setenv("ROADLOAD_LIBSUMO", kind)
         r = run(RunOptions(config=HILLTOWN, end_s=300.0, wind_speed_mps=6.0,
                            wind_from_deg=250.0, progress=False))
         meta, totals = r.listener.vehicle_totals()
         out[kind] = (meta, totals, r.listener.edges.floats.copy())
-    (mc, tc, ec), (ms, ts, es) = out["cpp"], out["swig"]
+    (mc, tc, ec), (ms, ts, es) = out["direct"], out["swig"]
     assert len(mc) > 20 and mc == ms
     for k in tc:
         assert_array_equal(tc[k], ts[k], err_msg=k)
