@@ -411,12 +411,15 @@ lanes, surfaces = cached_lane_index(files.net_file); mark("lane index + surfaces
 factors = edge_rolling_factors(files.net_file, lanes.edge_ids, surfaces)
 mark("surfaces")
 opts = runner.RunOptions(config=@CFG@, end_s=@END@)
+from roadload.sim.perf import import_in_background  # as roadload run does
+import_in_background("roadload.io.reports")
 conn = adapter.start(runner.sumo_arguments(files, opts), log_path="sumo.log")
 mark("SUMO start [SUMO]")
 catalog.conn = conn
 lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
 mark("listener start (loads the compiled loops)")
 T["compiled loops"] = lis._kernels.source if lis.fused else "numpy"
+T["libsumo's C++ functions (reads, step)"] = "direct" if adapter.direct(conn) else "swig"
 conn.step(); mark("SUMO step 1 [SUMO]")
 lis.step(); mark("listener step 1")
 n_sumo = n_lis = 0.0
@@ -428,12 +431,13 @@ while conn.running():
 mark("steps 2.. (SUMO + listener)")
 lis.finish(); conn.close(); mark("finish, close")
 from roadload.cli.run import write_book_reports
-import roadload.io.reports; mark("import reports (pandas, pyarrow)")
+import roadload.io.reports; mark("import reports (what the background import left)")
 write_book_reports(lis, "report", status="complete", end_time_s=lis.time_s, source="run")
 mark("reports written")
 beyond = [k for k in T if "[SUMO]" not in k and "cold" not in k and not k.startswith("steps")
           and isinstance(T[k], list)]
-ends = ("finish, close", "import reports (pandas, pyarrow)", "reports written")
+ends = ("finish, close", "import reports (what the background import left)",
+        "reports written")
 for name, keys in (("start-up beyond SUMO (warm cache)", [k for k in beyond if k not in ends]),
                    ("end beyond SUMO", [k for k in beyond if k in ends]),
                    ("start-up and end beyond SUMO (warm cache)", beyond)):
