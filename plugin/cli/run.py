@@ -130,9 +130,14 @@ def main(options) -> int:
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
                        backend=options.backend)
-    # the report modules (pandas) load on the other core while SUMO steps
-    import_in_background("roadload.io.reports", *(["matplotlib"] if fig_vehicle else []))
-    result = run(ropts)
+    # the report modules (pandas) load on the other core while SUMO steps; an error of
+    # the run waits for them too (no thread left importing while the process exits)
+    imports = import_in_background("roadload.io.reports",
+                                   *(["matplotlib"] if fig_vehicle else []))
+    try:
+        result = run(ropts)
+    finally:
+        imports.join()
     path = write_run_reports(result, out, fig_vehicle)
     summary = json.loads((path / "summary.json").read_text())
     if options.json:
