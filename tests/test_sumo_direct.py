@@ -70,6 +70,44 @@ def test_bulk_reads_are_libsumos_own_values(hilltown, monkeypatch):
 
 
 @pytest.mark.sumo
+def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
+    """Every vehicle of 300 s of hilltown: read_lanes' code is the code of libsumo's lane
+    id among the lanes bound (−1 for the lanes left out: here every third, and the
+    junction lanes), its position libsumo's lane position."""
+    from roadload.sim import _sumo_direct
+
+    conn = hilltown
+    v = conn.api.vehicle
+    lanes = [lane for lane in conn.api.lane.getIDList() if not lane.startswith(":")]
+    code_of = {lane: k for k, lane in enumerate(lanes) if k % 3}
+    code_of = {lane: k for k, lane in enumerate(sorted(code_of))}
+    reader = adapter.StateReader(conn)
+    reader.bind_lanes(code_of)
+    fallback = adapter.StateReader(conn)
+    fallback.bind_lanes(code_of)
+    fallback.conn = type("NoDirect", (), {"_direct": None, "backend": "libsumo"})()
+    seen = set()
+    for _ in range(300):
+        conn.step()
+        ids = list(v.getIDList())
+        codes, pos = reader.lane_codes_at(ids)
+        assert codes.dtype == np.int64 and codes.shape == pos.shape == (len(ids),)
+        assert_array_equal(codes, [code_of.get(v.getLaneID(i), -1) for i in ids])
+        assert_array_equal(pos, [v.getLanePosition(i) for i in ids])
+        f_codes, f_pos = fallback.lane_codes_at(ids)
+        assert_array_equal(codes, f_codes)
+        assert_array_equal(pos, f_pos)
+        seen.update(codes.tolist())
+    assert -1 in seen and len(seen) > 10
+    with pytest.raises(ValueError, match="int64"):
+        _sumo_direct.read_lanes(ids[:2], np.empty(2), np.empty(2))
+    with pytest.raises(TypeError):
+        _sumo_direct.read_lanes("ab", np.empty(2, dtype=np.int64), np.empty(2))
+    with pytest.raises(conn.api.TraCIException, match="not known"):
+        _sumo_direct.read_lanes(["no-such-car"], np.empty(1, dtype=np.int64), np.empty(1))
+
+
+@pytest.mark.sumo
 def test_sumo_errors_are_raised_as_libsumo_raises_them(hilltown):
     """An unknown id: libsumo.TraCIException with SUMO's message (what the listener's
     "removed between steps" path catches), and the next read works."""

@@ -15,6 +15,10 @@
 // getters. SUMO's errors (an unknown vehicle) are raised as the exception class given to
 // bind() (libsumo.TraCIException), with SUMO's message, as SWIG's getters raise them.
 //
+// read_lanes(ids, codes, pos) reads each vehicle's lane id (libsumo::Vehicle::getLaneID)
+// and lane position, and writes the lane's code among the ids given to bind_lanes (the
+// listener's lane index) instead of the id: no Python string per vehicle.
+//
 // step(t) calls libsumo::Simulation::step(double), what libsumo.simulationStep calls, but
 // releases Python's GIL while SUMO computes (SWIG's wrapper holds it), so that another
 // Python thread can run meanwhile (roadload.cli.run imports the report modules during a
@@ -27,19 +31,43 @@
 #include <dlfcn.h>
 
 #include <exception>
-#include <typeinfo>
 #include <string>
+#include <typeinfo>
+#include <unordered_map>
 #include <vector>
 
 namespace {
 
 typedef double (*DoubleGetter)(const std::string&);
 typedef void (*Step)(double);
+typedef std::string (*StringGetter)(const std::string&);
 
 std::vector<DoubleGetter> getters;
 Step sumo_step = nullptr;  // libsumo::Simulation::step(double)
+StringGetter lane_of = nullptr;  // libsumo::Vehicle::getLaneID
+DoubleGetter lane_pos = nullptr;  // libsumo::Vehicle::getLanePosition
+std::unordered_map<std::string, long long> lane_codes;  // lane id -> code (bind_lanes)
 PyObject* sumo_error = nullptr;  // the exception class for SUMO's errors
 PyObject* sumo_fatal = nullptr;  // ... and for libsumo::FatalTraCIError
+
+// A writable C-contiguous buffer of at least n items of C type T (format one of formats).
+template <typename T>
+bool typed_buffer(PyObject* obj, Py_buffer* view, const char* formats, Py_ssize_t n,
+                  const char* what) {
+    if (PyObject_GetBuffer(obj, view, PyBUF_WRITABLE | PyBUF_FORMAT | PyBUF_C_CONTIGUOUS) < 0)
+        return false;
+    const char* f = view->format ? view->format : "B";
+    if (*f == '<' || *f == '=' || *f == '@') ++f;
+    bool ok = view->itemsize == static_cast<Py_ssize_t>(sizeof(T)) && f[0] && !f[1] &&
+              std::string(formats).find(f[0]) != std::string::npos &&
+              view->len >= n * static_cast<Py_ssize_t>(sizeof(T));
+    if (!ok) {
+        PyBuffer_Release(view);
+        PyErr_Format(PyExc_ValueError, "%s must be a %s buffer of len(ids) values", what,
+                     sizeof(T) == 8 && std::string(formats) == "d" ? "float64" : "int64");
+    }
+    return ok;
+}
 
 // libsumo::Vehicle::<name>(std::string const&), in the Itanium C++ ABI with libstdc++'s
 // std::__cxx11::basic_string (the ABI of g++ >= 5 and of the manylinux_2_28 wheels).
@@ -88,11 +116,16 @@ PyObject* bind(PyObject*, PyObject* args) {
     }
     Py_DECREF(seq);
     void* step = dlsym(handle, "_ZN7libsumo10Simulation4stepEd");
+    void* lane = dlsym(handle, mangled("getLaneID").c_str());
+    void* pos = dlsym(handle, mangled("getLanePosition").c_str());
     dlclose(handle);  // drops our reference only: Python's import keeps the module loaded
-    if (!step) {
-        PyErr_Format(PyExc_OSError, "libsumo::Simulation::step(double) not found in %s", path);
+    if (!step || !lane || !pos) {
+        PyErr_Format(PyExc_OSError, "libsumo::Simulation::step(double) or "
+                     "libsumo::Vehicle::getLaneID/getLanePosition not found in %s", path);
         return nullptr;
     }
+    lane_of = reinterpret_cast<StringGetter>(lane);
+    lane_pos = reinterpret_cast<DoubleGetter>(pos);
     getters.swap(found);
     sumo_step = reinterpret_cast<Step>(step);
     Py_XDECREF(sumo_error);
@@ -108,41 +141,30 @@ PyObject* bind(PyObject*, PyObject* args) {
 PyObject* read(PyObject*, PyObject* args) {
     Py_ssize_t k;
     PyObject* ids;
-    Py_buffer out;
-    if (!PyArg_ParseTuple(args, "nOw*", &k, &ids, &out)) return nullptr;
+    PyObject* out_obj;
+    if (!PyArg_ParseTuple(args, "nOO", &k, &ids, &out_obj)) return nullptr;
     if (!PyList_Check(ids) && !PyTuple_Check(ids)) {
-        PyBuffer_Release(&out);
         PyErr_SetString(PyExc_TypeError, "ids must be a list or tuple of str");
         return nullptr;
     }
     if (k < 0 || k >= static_cast<Py_ssize_t>(getters.size())) {
-        PyBuffer_Release(&out);
         PyErr_SetString(PyExc_IndexError, "no such getter bound");
         return nullptr;
     }
-    PyObject* seq = PySequence_Fast(ids, "ids must be a list or tuple of str");
-    if (!seq) {
-        PyBuffer_Release(&out);
-        return nullptr;
-    }
-    Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
-    if (out.itemsize != sizeof(double) || out.len < n * static_cast<Py_ssize_t>(sizeof(double))) {
-        Py_DECREF(seq);
-        PyBuffer_Release(&out);
-        PyErr_SetString(PyExc_ValueError, "out must be a float64 buffer of len(ids) values");
-        return nullptr;
-    }
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    Py_buffer out;
+    if (!typed_buffer<double>(out_obj, &out, "d", n, "out")) return nullptr;
     DoubleGetter get = getters[k];
     double* values = static_cast<double*>(out.buf);
-    PyObject** items = PySequence_Fast_ITEMS(seq);
+    PyObject** items = PySequence_Fast_ITEMS(ids);
     std::string id;
-    PyObject* failed = nullptr;
+    bool failed = false;
     try {
         for (Py_ssize_t i = 0; i < n; ++i) {
             Py_ssize_t len;
             const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
             if (!s) {
-                failed = Py_None;
+                failed = true;
                 break;
             }
             id.assign(s, static_cast<size_t>(len));
@@ -150,13 +172,88 @@ PyObject* read(PyObject*, PyObject* args) {
         }
     } catch (const std::exception& e) {
         PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
-        failed = Py_None;
+        failed = true;
     } catch (...) {
         PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, "unknown SUMO error");
-        failed = Py_None;
+        failed = true;
+    }
+    PyBuffer_Release(&out);
+    if (failed) return nullptr;
+    Py_RETURN_NONE;
+}
+
+// bind_lanes(lane_ids) -> None: the lane codes of read_lanes (code = index in lane_ids).
+PyObject* bind_lanes(PyObject*, PyObject* args) {
+    PyObject* ids;
+    if (!PyArg_ParseTuple(args, "O", &ids)) return nullptr;
+    PyObject* seq = PySequence_Fast(ids, "lane_ids must be a sequence of str");
+    if (!seq) return nullptr;
+    std::unordered_map<std::string, long long> codes;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
+    codes.reserve(static_cast<size_t>(n));
+    for (Py_ssize_t i = 0; i < n; ++i) {
+        Py_ssize_t len;
+        const char* c = PyUnicode_AsUTF8AndSize(PySequence_Fast_GET_ITEM(seq, i), &len);
+        if (!c) {
+            Py_DECREF(seq);
+            return nullptr;
+        }
+        codes.emplace(std::string(c, static_cast<size_t>(len)), static_cast<long long>(i));
     }
     Py_DECREF(seq);
-    PyBuffer_Release(&out);
+    lane_codes.swap(codes);
+    Py_RETURN_NONE;
+}
+
+// read_lanes(ids, codes, pos) -> None: codes[i] = the code of ids[i]'s lane (-1: a lane
+// bind_lanes was not given), pos[i] = its lane position.
+PyObject* read_lanes(PyObject*, PyObject* args) {
+    PyObject* ids;
+    PyObject* codes_obj;
+    PyObject* pos_obj;
+    if (!PyArg_ParseTuple(args, "OOO", &ids, &codes_obj, &pos_obj)) return nullptr;
+    if (!lane_of || !lane_pos) {
+        PyErr_SetString(PyExc_RuntimeError, "not bound");
+        return nullptr;
+    }
+    if (!PyList_Check(ids) && !PyTuple_Check(ids)) {
+        PyErr_SetString(PyExc_TypeError, "ids must be a list or tuple of str");
+        return nullptr;
+    }
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    Py_buffer codes_out, pos_out;
+    if (!typed_buffer<long long>(codes_obj, &codes_out, "qlL", n, "codes")) return nullptr;
+    if (!typed_buffer<double>(pos_obj, &pos_out, "d", n, "pos")) {
+        PyBuffer_Release(&codes_out);
+        return nullptr;
+    }
+    long long* codes = static_cast<long long*>(codes_out.buf);
+    double* pos = static_cast<double*>(pos_out.buf);
+    PyObject** items = PySequence_Fast_ITEMS(ids);
+    std::string id;
+    bool failed = false;
+    try {
+        for (Py_ssize_t i = 0; i < n; ++i) {
+            Py_ssize_t len;
+            const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
+            if (!s) {
+                failed = true;
+                break;
+            }
+            id.assign(s, static_cast<size_t>(len));
+            auto found = lane_codes.find(lane_of(id));
+            codes[i] = found == lane_codes.end() ? -1 : found->second;
+            pos[i] = lane_pos(id);
+        }
+    } catch (const std::exception& e) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
+        failed = true;
+    } catch (...) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, "unknown SUMO error");
+        failed = true;
+    }
+    PyBuffer_Release(&codes_out);
+    PyBuffer_Release(&pos_out);
     if (failed) return nullptr;
     Py_RETURN_NONE;
 }
@@ -198,6 +295,10 @@ PyMethodDef methods[] = {
      "module"},
     {"read", read, METH_VARARGS,
      "read(k, ids, out): out[i] = the k-th bound getter of ids[i]"},
+    {"bind_lanes", bind_lanes, METH_VARARGS,
+     "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},
+    {"read_lanes", read_lanes, METH_VARARGS,
+     "read_lanes(ids, codes, pos): each vehicle's lane code (-1: unknown) and position"},
     {"step", step, METH_VARARGS,
      "step(time=0.0): libsumo::Simulation::step(time) with the GIL released"},
     {nullptr, nullptr, 0, nullptr}};

@@ -56,6 +56,7 @@ import os
 import subprocess
 import sys
 import tempfile
+from itertools import repeat
 from pathlib import Path
 from typing import NamedTuple
 
@@ -550,6 +551,29 @@ class StateReader:
     def positions(self, ids) -> np.ndarray:
         """Lane position of ``ids``. [m]"""
         return self._bulk[2](ids)
+
+    def bind_lanes(self, code_of: dict) -> None:
+        """The lane codes :meth:`lane_codes_at` returns: ``code_of`` maps lane id -> code
+        (0, 1, ...; the listener's lane index)."""
+        self._code_of = code_of
+        mod = direct(self.conn)
+        if mod is not None:
+            names = [""] * len(code_of)
+            for name, code in code_of.items():
+                names[code] = name
+            mod.bind_lanes(names)
+
+    def lane_codes_at(self, ids) -> tuple[np.ndarray, np.ndarray]:
+        """The lane code (:meth:`bind_lanes`; −1: a lane not among them) and lane position
+        of ``ids``: (int64 array, float array [m]); no lane id strings."""
+        n = len(ids)
+        mod = direct(self.conn)
+        if mod is not None:
+            codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
+            mod.read_lanes(ids, codes, pos)
+            return codes, pos
+        lane_ids, pos = self.places(ids)
+        return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, n), pos
 
     def places(self, ids) -> tuple[list, np.ndarray]:
         """Lane id and lane position of ``ids`` (direct getters, with either backend). [m]"""

@@ -299,8 +299,7 @@ class CompiledStepper(NumpyStepper):
         if len(keep) < len(ids):
             ids = [ids[k] for k in keep]
             speeds = speeds[keep]
-        lane_ids, pos = lis.reader.places(ids)
-        code = lis.lane_codes(lane_ids)
+        code, pos = lis.reader.lane_codes_at(ids)
         traced = np.array([v in lis.trace_ids for v in ids] if lis.trace_ids
                           else [False] * len(ids), dtype=bool)
         cs, t, types = lis._cs, lis.table, lis._type_arrays
@@ -414,6 +413,7 @@ class RoadLoadListener(EnergyBook):
         self.reader = StateReader(conn, angle=self.wind_speed_mps > 0,
                                   slope=self.grade_source == "sumo",
                                   accel=accel_source == "sumo")
+        self.reader.bind_lanes(self._code_of)
         self.hooks = list(hooks)
         self._cs = _ComputeSet(kw.get("capacity", 256))
         self.time_s = float(conn.time_s()) - self.dt_s
@@ -500,8 +500,7 @@ class RoadLoadListener(EnergyBook):
         traced = (np.array([v in self.trace_ids for v in ids], dtype=bool) if self.trace_ids
                   else False)
         if self._joins_read_places():
-            lane_ids, pos = self.reader.places(ids)
-            code = self.lane_codes(lane_ids)
+            code, pos = self.reader.lane_codes_at(ids)
             self._cs.add(ids, slots, self.slot_types[slots], speeds, traced, code, pos,
                          self._lane_end[code])
             if self._need_pos:  # where the first counted step's climb starts
@@ -609,8 +608,12 @@ class RoadLoadListener(EnergyBook):
         if idx.size:
             ids = cs.ids
             sub = [ids[i] for i in idx.tolist()]
-            read_ids, read_pos = self.reader.places(sub)
-            read_code = self.lane_codes(read_ids)
+            want_ids = traced is not None and traced.any()  # the trace rows' lane ids
+            if want_ids:
+                read_ids, read_pos = self.reader.places(sub)
+                read_code = self.lane_codes(read_ids)
+            else:
+                read_code, read_pos = self.reader.lane_codes_at(sub)
             self.lane_rereads += idx.size
             if not self.stepper.store_rereads(idx, code, pos, end, read_code, read_pos):
                 log.warning("lane positions do not advance by v·Δt (ballistic update, or "
