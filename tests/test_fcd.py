@@ -243,3 +243,26 @@ def test_the_compiled_replay_books_what_the_numpy_replay_books(scenario, tmp_pat
         assert len(tra["vehicle_id"]) > 100
     for k in tra:
         assert_array_equal(np.asarray(tra[k]), np.asarray(trb[k]), err_msg=k)
+
+
+def test_read_fcd_sorts_by_time_stably_and_drops_rows_without_a_vehicle(tmp_path):
+    """Rows out of time order are put in order, keeping the file's order within a time
+    step (a sorted file is taken as it is); a row without a vehicle id (SUMO's empty last
+    time step) is dropped; the index runs 0..n−1 either way. The frames are written by
+    hand: the expected order is read off the rows."""
+    from roadload.sim.fcd import read_fcd
+
+    head = "timestep_time,vehicle_id,vehicle_type,vehicle_speed,vehicle_acceleration,vehicle_lane,vehicle_pos\n"
+    rows = ["1.0,b,ev,2.0,0.1,AB_0,5.0", "0.0,a,ev,1.0,0.0,AB_0,1.0", "1.0,a,ev,1.5,0.5,AB_0,2.5",
+            "0.0,b,ev,1.8,0.0,AB_0,3.0", "2.0,,,,,,"]
+    shuffled = tmp_path / "shuffled.csv"
+    shuffled.write_text(head + "\n".join(rows) + "\n")
+    df = read_fcd(shuffled)
+    assert list(df.index) == [0, 1, 2, 3]
+    assert list(zip(df["time_s"], df["vehicle_id"])) == [(0.0, "a"), (0.0, "b"), (1.0, "b"),
+                                                         (1.0, "a")]
+    assert list(df["pos_m"]) == [1.0, 3.0, 5.0, 2.5]
+    assert df.attrs["end_time_s"] == 2.0
+    in_order = tmp_path / "sorted.csv"
+    in_order.write_text(head + "\n".join([rows[1], rows[3], rows[0], rows[2]]) + "\n")
+    pd.testing.assert_frame_equal(read_fcd(in_order), df)

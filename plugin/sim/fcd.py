@@ -147,14 +147,18 @@ def read_fcd(path) -> pd.DataFrame:
     if end_time is None and df["time_s"].notna().any():
         end_time = float(df["time_s"].max())  # Parquet/CSV: the empty last step is a row
     present = df["vehicle_id"].notna()
-    df = df.copy() if present.all() else df[present].copy()
+    if not present.all():  # (the selections above made ``df`` a frame of its own)
+        df = df[present].copy()
     for c in ("time_s", "speed_mps", "accel_mps2", "pos_m"):
         if df[c].isna().any():
             raise UserError(f"the FCD has a row without a number for '{c}'", where=str(path))
     df["vehicle_id"] = df["vehicle_id"].astype(str)
     df["vtype"] = df["vtype"].astype(str)
     df["lane_id"] = df["lane_id"].fillna("").astype(str)
-    df = df.sort_values("time_s", kind="stable").reset_index(drop=True)
+    times = df["time_s"].to_numpy()
+    if not (times[1:] >= times[:-1]).all():  # SUMO writes its FCD in time order
+        df = df.sort_values("time_s", kind="stable")
+    df = df.reset_index(drop=True)
     df.attrs["end_time_s"] = end_time
     return df
 
