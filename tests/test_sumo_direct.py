@@ -173,37 +173,39 @@ def test_the_choice(hilltown, monkeypatch):
     with pytest.raises(UserError, match="needs the libsumo backend"):
         adapter.direct(Traci())
     monkeypatch.setenv("ROADLOAD_LIBSUMO", "swig")
-    hilltown._direct = False
+    hilltown._direct, hilltown._step = False, None  # bound again, as by a new connection
     assert adapter.direct(hilltown) is None
     hilltown.step()
     assert hilltown._step == hilltown.api.simulationStep
 
 
 @pytest.mark.sumo
-def test_the_step_without_the_gil_is_sumos_step(hilltown):
-    """The direct step advances SUMO's clock as libsumo's does, and an attached listener
-    (called by libsumo's Python step) makes the connection use libsumo's step again."""
+def test_the_step_without_the_gil_is_sumos_step(hilltown, monkeypatch):
+    """The direct step advances SUMO's clock as libsumo's does, and calls the listeners
+    attached to libsumo's step (as libsumo.simulationStep does), until detached."""
     conn = hilltown
     t0 = conn.time_s()
-    conn.step()
     from roadload.sim import _sumo_direct
 
-    assert conn._step == _sumo_direct.step
-    assert conn.time_s() == t0 + conn.step_length_s()
     calls = []
+    monkeypatch.setattr(_sumo_direct, "step", lambda t=0.0, real=_sumo_direct.step: (
+        calls.append("direct"), real(t))[1])
+    conn._step = None
+    conn.step()
+    assert calls == ["direct"] and conn.time_s() == t0 + conn.step_length_s()
 
     class Counter:
         def step(self, t=0):
-            calls.append(t)
+            calls.append("listener")
             return True
 
     lid = adapter.attach_listener(conn, Counter())
     conn.step()
     conn.step()
-    assert len(calls) == 2 and conn._step == conn.api.simulationStep
+    assert calls == ["direct"] + ["direct", "listener"] * 2
     adapter.detach_listener(conn, lid)
     conn.step()
-    assert len(calls) == 2 and conn._step == _sumo_direct.step
+    assert calls[-2:] == ["listener", "direct"]
     assert conn.time_s() == t0 + 4 * conn.step_length_s()
 
 

@@ -182,7 +182,8 @@ PyObject* read(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
-// bind_lanes(lane_ids) -> None: the lane codes of read_lanes (code = index in lane_ids).
+// bind_lanes(lane_ids) -> None: the lane codes of read_lanes (code = index in lane_ids;
+// empty names bind nothing).
 PyObject* bind_lanes(PyObject*, PyObject* args) {
     PyObject* ids;
     if (!PyArg_ParseTuple(args, "O", &ids)) return nullptr;
@@ -198,7 +199,8 @@ PyObject* bind_lanes(PyObject*, PyObject* args) {
             Py_DECREF(seq);
             return nullptr;
         }
-        codes.emplace(std::string(c, static_cast<size_t>(len)), static_cast<long long>(i));
+        if (len > 0)  // "" (no lane: a vehicle off the road) has no code
+            codes.emplace(std::string(c, static_cast<size_t>(len)), static_cast<long long>(i));
     }
     Py_DECREF(seq);
     lane_codes.swap(codes);

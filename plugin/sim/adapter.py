@@ -32,19 +32,20 @@ Direct getters, mapped over the id list, are the fastest with libsumo, in line w
 MODEL-NOTES. Over a traci socket every getter is a round trip, so there the reader uses
 subscriptions (one message per step). :class:`StateReader` picks by backend.
 
-Bulk reads through libsumo's C++ API
-------------------------------------
+libsumo's C++ functions, many vehicles a call
+---------------------------------------------
 A SWIG getter costs about twice SUMO's own work for the value: the Python call, the id
 turned into a ``std::string``, a Python float built. The extension module
 ``roadload.sim._sumo_direct`` (plugin/sim/_sumo_direct.cpp, built at installation on
 Linux) calls the same C++ functions of libsumo's public API
-(``libsumo::Vehicle::getSpeed(const std::string&)`` and the other float getters, found
-by name in the libsumo module already loaded: the same simulation) for a whole list of
-ids in one call, into a NumPy array. The values are the same; on the Berlin city
-(about 860 vehicles at once, after SUMO's step) a speed costs about 180 ns a vehicle
-instead of 360 ns. Where the module is missing or does not find the functions (another
-C++ ABI), the reader maps SWIG's getters. ``ROADLOAD_READS`` chooses: ``auto``
-(default), ``cpp`` (the module, or an error), ``swig``.
+(``libsumo::Vehicle::getSpeed(const std::string&)`` and the other float getters, and
+``getLaneID`` with the lane's code looked up in C++), found by name in the libsumo
+module already loaded (the same simulation), for a whole list of ids in one call, into
+NumPy arrays. The values are the same; on the Berlin city (about 860 vehicles at once,
+after SUMO's step) a speed costs about 180 ns a vehicle instead of 360 ns. The module
+also runs SUMO's step with Python's GIL released (:meth:`Connection.step`). Where the
+module is missing or does not find the functions (another C++ ABI), the reader maps
+SWIG's getters and the step is libsumo's. ``ROADLOAD_LIBSUMO`` chooses (:func:`direct`).
 """
 
 from __future__ import annotations
@@ -173,7 +174,6 @@ class Connection:
         self._closed = False
         self._direct = False  # roadload.sim._sumo_direct, bound on first use (direct())
         self._step = None  # the step function (Connection.step)
-        self._attached = set()  # ids of listeners attached to the backend's step
 
     def _guard(self):
         return self._capture if self._capture is not None else contextlib.nullcontext()
@@ -182,12 +182,11 @@ class Connection:
         """Advance one simulation step; SUMO errors become :class:`UserError`.
 
         With libsumo, SUMO computes the step with Python's GIL released where
-        :func:`direct` binds (its module notes), unless a listener is attached to
-        libsumo's own step (:func:`attach_listener`), which libsumo's Python step calls.
+        :func:`direct` binds (its module notes); then, as ``libsumo.simulationStep``
+        does, libsumo's step listeners are called (:func:`attach_listener`).
         """
         if self._step is None:
-            mod = direct(self) if self.backend == "libsumo" and not self._attached else None
-            self._step = mod.step if mod is not None else self.api.simulationStep
+            self._step = _step_function(self)
         try:
             with self._guard():
                 self._step()
@@ -374,16 +373,29 @@ def attach_listener(conn: Connection, listener) -> int:
 
     bridge = _Bridge(listener)
     listener._sumo_bridge = bridge  # keep the SWIG director alive
-    listener_id = conn.api.addStepListener(bridge)
-    conn._attached.add(listener_id)
-    conn._step = None  # the backend's own step, which calls its listeners
-    return listener_id
+    return conn.api.addStepListener(bridge)
 
 
 def detach_listener(conn: Connection, listener_id: int) -> None:
     conn.api.removeStepListener(listener_id)
-    conn._attached.discard(listener_id)
-    conn._step = None
+
+
+def _step_function(conn: Connection):
+    """What :meth:`Connection.step` calls: with libsumo and :func:`direct`, SUMO's C++
+    step without the GIL followed by libsumo's own call of its step listeners (what
+    ``libsumo.simulationStep`` does after the step); else the backend's
+    ``simulationStep``."""
+    mod = direct(conn) if conn.backend == "libsumo" else None
+    manage = getattr(getattr(conn.api, "_stepManager", None), "manageStepListeners", None)
+    if mod is None or manage is None:  # (a libsumo laid out otherwise: its own step)
+        return conn.api.simulationStep
+    sumo_step = mod.step
+
+    def step():
+        sumo_step(0.0)
+        manage(0.0)
+
+    return step
 
 
 # ------------------------------------------------------------------ batched reads
@@ -558,7 +570,7 @@ class StateReader:
         self._code_of = code_of
         mod = direct(self.conn)
         if mod is not None:
-            names = [""] * len(code_of)
+            names = [""] * (max(code_of.values(), default=-1) + 1)  # "" binds no code
             for name, code in code_of.items():
                 names[code] = name
             mod.bind_lanes(names)
