@@ -43,7 +43,12 @@ import inspect
 import types
 
 import numpy as np
+from llvmlite import ir
+from llvmlite.binding import llvm_version_info
 from numba import njit
+from numba import types as nb_types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from roadload.physics import core, drivetrain
 from roadload.physics.accounting import FLOAT_COLUMNS, INT_COLUMNS, EdgeTable
@@ -55,6 +60,37 @@ from roadload.physics.tables import (  # the tables' columns, compile-time const
     T_P_MAX, T_P_REC, T_RADIUS, T_RES, T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K)
 
 _JIT = dict(nogil=True, error_model="numpy")
+
+#: :func:`step_account` asks the memory for the rows of the vehicle this many ahead
+#: (the slot rows and lane row of the one twice as far ahead, then its piece and edge
+#: rows): after SUMO's step those rows are cache misses, which the loop otherwise waits
+#: for one after another. Measured on the Berlin city (A/B within one run, numba, the
+#: call's time per vehicle): 1 −36 %, 2 −39 to −41 %, 3 −27 %, 4 −29 %, 6 −18 %, 10 −10 %.
+PREFETCH_AHEAD = 2
+
+
+@intrinsic
+def _prefetch_row(typingctx, arr, row):
+    """Ask for the cache line of ``arr[row, 0]`` (a 2-d C-contiguous array; ``row``
+    within it): LLVM's ``prefetch`` (read, keep in all cache levels). It changes no value."""
+    sig = nb_types.void(arr, row)
+
+    def codegen(context, builder, signature, args):
+        ary = context.make_array(signature.args[0])(context, builder, args[0])
+        zero = context.get_constant(nb_types.intp, 0)
+        ptr = cgutils.get_item_pointer(context, builder, signature.args[0], ary,
+                                       [args[1], zero], wraparound=False, boundscheck=False)
+        i8p = ir.PointerType(ir.IntType(8))
+        i32 = ir.IntType(32)
+        # the intrinsic's name carries its pointer type: opaque pointers from LLVM 15
+        name = "llvm.prefetch.p0" if llvm_version_info >= (15,) else "llvm.prefetch.p0i8"
+        fn = cgutils.get_or_insert_function(
+            builder.module, ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32]), name)
+        builder.call(fn, [builder.bitcast(ptr, i8p), ir.Constant(i32, 0), ir.Constant(i32, 3),
+                          ir.Constant(i32, 1)])
+        return context.get_dummy_value()
+
+    return sig, codegen
 
 
 def _jit(fn):
@@ -209,7 +245,25 @@ def _step_account(digest=CORE_DIGEST):
         digest  # noqa: B018 (numba's cache key: see CORE_DIGEST)
         n_hits = 0
         n_lanes = lanes.shape[0]
-        for i in range(speed.shape[0]):
+        n_vehicles = speed.shape[0]
+        for i in range(n_vehicles):
+            # the rows of the vehicles ahead (PREFETCH_AHEAD), fetched while this one is
+            # computed: slot and lane rows two steps ahead, then piece and edge rows
+            far = i + 2 * PREFETCH_AHEAD
+            if far < n_vehicles:
+                _prefetch_row(sf, slots[far])
+                _prefetch_row(si, slots[far])
+                if 0 <= code[far] < n_lanes:
+                    _prefetch_row(lanes, code[far])
+            near = i + PREFETCH_AHEAD
+            if near < n_vehicles:
+                hint = si[slots[near], _PIECE]
+                if 0 <= hint < pieces.shape[0]:
+                    _prefetch_row(pieces, hint)
+                if 0 <= code[near] < n_lanes:
+                    edge_near = np.int64(lanes[code[near], L_EDGE])
+                    if 0 <= edge_near < ef.shape[0]:
+                        _prefetch_row(ef, edge_near)
             s = slots[i]
             t = vtype[i]
             v_end = speed[i]
