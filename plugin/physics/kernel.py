@@ -247,8 +247,9 @@ def _step_account(digest=CORE_DIGEST):
         n_lanes = lanes.shape[0]
         n_vehicles = speed.shape[0]
         for i in range(n_vehicles):
-            # the rows of the vehicles ahead (PREFETCH_AHEAD), fetched while this one is
-            # computed: slot and lane rows two steps ahead, then piece and edge rows
+            # the rows of the vehicles ahead, fetched while this one is computed: the
+            # slot and lane rows 2·PREFETCH_AHEAD vehicles ahead, then (read from those
+            # rows, in the cache by now) the piece and edge rows PREFETCH_AHEAD ahead
             far = i + 2 * PREFETCH_AHEAD
             if far < n_vehicles:
                 _prefetch_row(sf, slots[far])
