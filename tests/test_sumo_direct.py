@@ -42,7 +42,7 @@ def hilltown():
 
 
 @pytest.mark.sumo
-def test_bulk_reads_are_libsumos_own_values(hilltown, monkeypatch):
+def test_bulk_reads_are_libsumos_own_values(hilltown):
     """Every vehicle, every step of 400 s of hilltown (hills, so slopes and angles vary):
     speed, acceleration, lane position, angle and slope through the C++ functions equal
     libsumo's Python getters to the last bit, in any order of the ids."""
