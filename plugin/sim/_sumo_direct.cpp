@@ -69,6 +69,39 @@ bool typed_buffer(PyObject* obj, Py_buffer* view, const char* formats, Py_ssize_
     return ok;
 }
 
+// ids is a list or tuple (else TypeError, and false).
+bool check_ids(PyObject* ids) {
+    if (PyList_Check(ids) || PyTuple_Check(ids)) return true;
+    PyErr_SetString(PyExc_TypeError, "ids must be a list or tuple of str");
+    return false;
+}
+
+// each(i, id) for every id of the list or tuple ids as a std::string; false with a Python
+// error set where an id is not a str or SUMO raised (SUMO's message, as the exception
+// class given to bind()).
+template <typename Each>
+bool for_each_id(PyObject* ids, Each each) {
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    PyObject** items = PySequence_Fast_ITEMS(ids);
+    std::string id;
+    try {
+        for (Py_ssize_t i = 0; i < n; ++i) {
+            Py_ssize_t len;
+            const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
+            if (!s) return false;
+            id.assign(s, static_cast<size_t>(len));
+            each(i, id);
+        }
+    } catch (const std::exception& e) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
+        return false;
+    } catch (...) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, "unknown SUMO error");
+        return false;
+    }
+    return true;
+}
+
 // libsumo::Vehicle::<name>(std::string const&), in the Itanium C++ ABI with libstdc++'s
 // std::__cxx11::basic_string (the ABI of g++ >= 5 and of the manylinux_2_28 wheels).
 std::string mangled(const std::string& name) {
@@ -143,42 +176,19 @@ PyObject* read(PyObject*, PyObject* args) {
     PyObject* ids;
     PyObject* out_obj;
     if (!PyArg_ParseTuple(args, "nOO", &k, &ids, &out_obj)) return nullptr;
-    if (!PyList_Check(ids) && !PyTuple_Check(ids)) {
-        PyErr_SetString(PyExc_TypeError, "ids must be a list or tuple of str");
-        return nullptr;
-    }
+    if (!check_ids(ids)) return nullptr;
     if (k < 0 || k >= static_cast<Py_ssize_t>(getters.size())) {
         PyErr_SetString(PyExc_IndexError, "no such getter bound");
         return nullptr;
     }
-    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
     Py_buffer out;
-    if (!typed_buffer<double>(out_obj, &out, "d", n, "out")) return nullptr;
+    if (!typed_buffer<double>(out_obj, &out, "d", PySequence_Fast_GET_SIZE(ids), "out"))
+        return nullptr;
     DoubleGetter get = getters[k];
     double* values = static_cast<double*>(out.buf);
-    PyObject** items = PySequence_Fast_ITEMS(ids);
-    std::string id;
-    bool failed = false;
-    try {
-        for (Py_ssize_t i = 0; i < n; ++i) {
-            Py_ssize_t len;
-            const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
-            if (!s) {
-                failed = true;
-                break;
-            }
-            id.assign(s, static_cast<size_t>(len));
-            values[i] = get(id);
-        }
-    } catch (const std::exception& e) {
-        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
-        failed = true;
-    } catch (...) {
-        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, "unknown SUMO error");
-        failed = true;
-    }
+    bool ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) { values[i] = get(id); });
     PyBuffer_Release(&out);
-    if (failed) return nullptr;
+    if (!ok) return nullptr;
     Py_RETURN_NONE;
 }
 
@@ -218,10 +228,7 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
         PyErr_SetString(PyExc_RuntimeError, "not bound");
         return nullptr;
     }
-    if (!PyList_Check(ids) && !PyTuple_Check(ids)) {
-        PyErr_SetString(PyExc_TypeError, "ids must be a list or tuple of str");
-        return nullptr;
-    }
+    if (!check_ids(ids)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
     Py_buffer codes_out, pos_out;
     if (!typed_buffer<long long>(codes_obj, &codes_out, "qlL", n, "codes")) return nullptr;
@@ -231,32 +238,14 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
     }
     long long* codes = static_cast<long long*>(codes_out.buf);
     double* pos = static_cast<double*>(pos_out.buf);
-    PyObject** items = PySequence_Fast_ITEMS(ids);
-    std::string id;
-    bool failed = false;
-    try {
-        for (Py_ssize_t i = 0; i < n; ++i) {
-            Py_ssize_t len;
-            const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
-            if (!s) {
-                failed = true;
-                break;
-            }
-            id.assign(s, static_cast<size_t>(len));
-            auto found = lane_codes.find(lane_of(id));
-            codes[i] = found == lane_codes.end() ? -1 : found->second;
-            pos[i] = lane_pos(id);
-        }
-    } catch (const std::exception& e) {
-        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
-        failed = true;
-    } catch (...) {
-        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, "unknown SUMO error");
-        failed = true;
-    }
+    bool ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) {
+        auto found = lane_codes.find(lane_of(id));
+        codes[i] = found == lane_codes.end() ? -1 : found->second;
+        pos[i] = lane_pos(id);
+    });
     PyBuffer_Release(&codes_out);
     PyBuffer_Release(&pos_out);
-    if (failed) return nullptr;
+    if (!ok) return nullptr;
     Py_RETURN_NONE;
 }
 
