@@ -127,3 +127,32 @@ def cli(*args, timeout_s: float = 120):
     """``roadload ARGS...`` in a fresh Python process, as a user runs it."""
     return subprocess.run([sys.executable, "-m", "roadload.cli.main", *map(str, args)],
                           capture_output=True, text=True, timeout=timeout_s)
+
+
+HILLTOWN_TEST = (Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+                 / "hilltown_test.sumocfg")
+
+
+def windy_hilltown_books():
+    """300 s of hilltown's test demand with wind (head- and cross-wind terms, so the
+    headings are read too): (the run's result, its vehicles' metadata, their totals, the
+    edge rows)."""
+    from roadload.sim.runner import RunOptions, run
+
+    r = run(RunOptions(config=HILLTOWN_TEST, end_s=300.0, wind_speed_mps=6.0,
+                       wind_from_deg=250.0, progress=False))
+    meta, totals = r.listener.vehicle_totals()
+    return r, meta, totals, r.listener.edges.floats.copy()
+
+
+def assert_same_books(a, b) -> None:
+    """Two :func:`windy_hilltown_books` equal to the last bit: the same vehicles (more
+    than 20), every total of every vehicle and every edge row."""
+    from numpy.testing import assert_array_equal
+
+    _, ma, ta, ea = a
+    _, mb, tb, eb = b
+    assert len(ma) > 20 and ma == mb
+    for k in ta:
+        assert_array_equal(ta[k], tb[k], err_msg=k)
+    assert_array_equal(ea, eb)

@@ -8,16 +8,13 @@ import json
 import logging
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
-from numpy.testing import assert_array_equal
 
 from roadload.errors import UserError
 from roadload.physics import aot
-
-ROOT = Path(__file__).resolve().parents[1]
+from sumo_builders import assert_same_books, windy_hilltown_books
 
 
 def test_the_installation_built_the_loops_from_this_source():
@@ -80,22 +77,13 @@ def test_a_run_imports_no_numba(tmp_path):
 
 
 @pytest.mark.sumo
-def test_ahead_of_time_and_numba_runs_give_the_same_bits(tmp_path, monkeypatch):
+def test_ahead_of_time_and_numba_runs_give_the_same_bits(monkeypatch):
     """hilltown's test demand with wind (head- and cross-wind terms): every total of every
     vehicle and edge equal to the last bit."""
-    from roadload.sim.runner import RunOptions, run
-
-    cfg = ROOT / "sumo_scenarios" / "hilltown" / "hilltown_test.sumocfg"
-    out = {}
+    books = {}
     for kind in ("aot", "jit"):
         monkeypatch.setenv("ROADLOAD_KERNEL", kind)
-        r = run(RunOptions(config=cfg, end_s=300.0, wind_speed_mps=6.0, wind_from_deg=250.0,
-                           progress=False))
-        assert r.listener.fused and r.listener._kernels.source == kind
-        meta, totals = r.listener.vehicle_totals()
-        out[kind] = (meta, totals, r.listener.edges.floats.copy())
-    (ma, ta, ea), (mj, tj, ej) = out["aot"], out["jit"]
-    assert len(ma) > 20 and ma == mj
-    for k in ta:
-        assert_array_equal(ta[k], tj[k], err_msg=k)
-    assert_array_equal(ea, ej)
+        books[kind] = windy_hilltown_books()
+        listener = books[kind][0].listener
+        assert listener.fused and listener._kernels.source == kind
+    assert_same_books(books["aot"], books["jit"])

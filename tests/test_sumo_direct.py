@@ -6,7 +6,6 @@ GIL, and runs that give the same bits either way."""
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,10 +13,8 @@ from numpy.testing import assert_array_equal
 
 from roadload.errors import UserError
 from roadload.sim import adapter
-from roadload.sim.runner import RunOptions, read_sumocfg, run, sumo_arguments
-
-ROOT = Path(__file__).resolve().parents[1]
-HILLTOWN = ROOT / "sumo_scenarios" / "hilltown" / "hilltown_test.sumocfg"
+from roadload.sim.runner import RunOptions, read_sumocfg, sumo_arguments
+from sumo_builders import HILLTOWN_TEST as HILLTOWN, assert_same_books, windy_hilltown_books
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
                                 reason="the module is built on Linux only (setup.py)")
@@ -214,15 +211,8 @@ def test_runs_either_way_give_the_same_bits(monkeypatch):
     """hilltown's test demand with wind (so angles are read too): every total of every
     vehicle and edge equal to the last bit with libsumo's C++ functions (step and reads)
     and with its Python functions only."""
-    out = {}
+    books = {}
     for kind in ("direct", "swig"):
         monkeypatch.setenv("ROADLOAD_LIBSUMO", kind)
-        r = run(RunOptions(config=HILLTOWN, end_s=300.0, wind_speed_mps=6.0,
-                           wind_from_deg=250.0, progress=False))
-        meta, totals = r.listener.vehicle_totals()
-        out[kind] = (meta, totals, r.listener.edges.floats.copy())
-    (mc, tc, ec), (ms, ts, es) = out["direct"], out["swig"]
-    assert len(mc) > 20 and mc == ms
-    for k in tc:
-        assert_array_equal(tc[k], ts[k], err_msg=k)
-    assert_array_equal(ec, es)
+        books[kind] = windy_hilltown_books()
+    assert_same_books(books["direct"], books["swig"])
