@@ -531,8 +531,7 @@ class StateReader:
             self._vars.append(c.VAR_ANGLE)
         if slope:
             self._vars.append(c.VAR_SLOPE)
-        self._get = _getters(conn, "vehicle", ("getSpeed", "getAcceleration", "getLaneID",
-                                              "getLanePosition", "getAngle", "getSlope"))
+        (self._lane_id,) = _getters(conn, "vehicle", ("getLaneID",))
         # speed, acceleration, lane position, angle, slope of a list of ids at once
         self._bulk = _bulk_getters(conn)
         self._events = _getters(conn, "simulation", (
@@ -589,7 +588,7 @@ class StateReader:
 
     def places(self, ids) -> tuple[list, np.ndarray]:
         """Lane id and lane position of ``ids`` (direct getters, with either backend). [m]"""
-        return list(map(self._get[2], ids)), self.positions(ids)
+        return list(map(self._lane_id, ids)), self.positions(ids)
 
     def read(self, ids, pos: bool = True, lanes: bool = True) -> VehicleState:
         """Speed, acceleration, lane and lane position (and angle, slope) of ``ids``.
@@ -602,7 +601,7 @@ class StateReader:
             gs, ga, gp, gang, gsl = self._bulk
             speed = gs(ids)
             accel = ga(ids) if self.accel else None
-            lanes = list(map(self._get[2], ids)) if lanes else None
+            lanes = list(map(self._lane_id, ids)) if lanes else None
             pos = gp(ids) if pos else None
             angle = gang(ids) if self.angle else None
             slope = gsl(ids) if self.slope else None
