@@ -1,7 +1,8 @@
 """libsumo's C++ functions called directly (roadload.sim._sumo_direct, built at installation
 by setup.py; roadload.sim.adapter's notes): there, bulk reads of the very values of
-libsumo's Python getters, SUMO's errors as libsumo raises them, SUMO's step without the
-GIL, and runs that give the same bits either way."""
+libsumo's Python getters, speeds read from SUMO's vehicle objects that are libsumo's
+getSpeed and never outlive a vehicle, SUMO's errors as libsumo raises them, SUMO's step
+without the GIL, and runs that give the same bits every way."""
 
 from __future__ import annotations
 
@@ -64,6 +65,186 @@ def test_bulk_reads_are_libsumos_own_values(hilltown):
         compared += len(ids)
     assert compared > 5000
     assert bulk[0]([]).shape == (0,)
+
+
+class Rows:
+    """Ids and handles as the listener's compute set keeps them: arrivals swap-removed,
+    departures appended with handle 0, the rows shuffled now and then (handles move with
+    their vehicle)."""
+
+    def __init__(self):
+        self.ids, self.handles = [], np.zeros(0, dtype=np.int64)
+
+    def update(self, conn, rng):
+        present = set(conn.api.vehicle.getIDList())
+        keep = [k for k, v in enumerate(self.ids) if v in present]
+        new = sorted(present - set(self.ids))
+        self.ids = [self.ids[k] for k in keep] + new
+        self.handles = np.concatenate([self.handles[keep], np.zeros(len(new), np.int64)])
+        if rng.random() < 0.1:
+            order = rng.permutation(len(self.ids))
+            self.ids = [self.ids[k] for k in order]
+            self.handles = self.handles[order]
+
+
+def object_reader(conn):
+    reader = adapter.StateReader(conn, accel=False)
+    assert conn._objects and reader._read_speeds is not None
+    return reader
+
+
+def read_speeds(reader, rows):
+    return reader.read(rows.ids, pos=False, lanes=False, handles=rows.handles).speed_mps
+
+
+@pytest.mark.sumo
+def test_speeds_from_vehicle_objects_are_libsumos_getspeed(hilltown):
+    """Every vehicle, every step of 400 s of hilltown, its rows moving as in the listener:
+    the speed read from the kept vehicle object is libsumo's getSpeed to the last bit; a
+    vehicle keeps its handle from step to step (no lookup by id again) unless SUMO told
+    of a change of its state."""
+    conn = hilltown
+    reader = object_reader(conn)
+    rows, rng = Rows(), np.random.default_rng(5)
+    kept = compared = 0
+    handle_of = {}
+    while conn.running():
+        conn.step()
+        rows.update(conn, rng)
+        speed = read_speeds(reader, rows)
+        assert_array_equal(speed, [conn.api.vehicle.getSpeed(v) for v in rows.ids])
+        assert (rows.handles != 0).all()
+        for v, h in zip(rows.ids, rows.handles.tolist()):
+            kept += handle_of.get(v) == h
+            handle_of[v] = h
+        compared += len(rows.ids)
+    assert compared > 5000 and kept > 0.9 * compared
+
+
+@pytest.mark.sumo
+def test_a_removed_vehicle_is_not_read_from_its_freed_object(hilltown):
+    """libsumo's vehicle.remove deletes a departed vehicle at once, between steps: the next
+    read raises SUMO's error for it, as libsumo's getter does (the listener's "removed"
+    path), though its handle was valid a moment before; the other vehicles read on; a
+    vehicle added after it (maybe in its memory) reads as itself."""
+    conn = hilltown
+    reader = object_reader(conn)
+    rows, rng = Rows(), np.random.default_rng(1)
+    for _ in range(80):
+        conn.step()
+        rows.update(conn, rng)
+        read_speeds(reader, rows)
+    gone = rows.ids[len(rows.ids) // 2]
+    conn.api.route.add("newcomer.r", conn.api.vehicle.getRoute(gone))
+    vtype = conn.api.vehicle.getTypeID(gone)
+    conn.api.vehicle.remove(gone)
+    with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{gone}' is not known"):
+        read_speeds(reader, rows)
+    conn.api.vehicle.add("newcomer", "newcomer.r", typeID=vtype)
+    for _ in range(5):
+        conn.step()
+        rows.update(conn, rng)
+        assert gone not in rows.ids
+        assert_array_equal(read_speeds(reader, rows),
+                           [conn.api.vehicle.getSpeed(v) for v in rows.ids])
+    assert "newcomer" in rows.ids
+
+
+@pytest.mark.sumo
+def test_another_reader_in_between_drops_the_kept_objects(hilltown):
+    """Two readers of one simulation: the second one's read consumes SUMO's news of a
+    removal, yet the first one's next read still raises SUMO's error for the removed
+    vehicle (every handle looked up again when another reader read in between)."""
+    conn = hilltown
+    first, second = object_reader(conn), object_reader(conn)
+    rows, rng = Rows(), np.random.default_rng(2)
+    for _ in range(60):
+        conn.step()
+        rows.update(conn, rng)
+        read_speeds(first, rows)
+    gone = rows.ids[0]
+    conn.api.vehicle.remove(gone)
+    others = Rows()
+    others.ids = rows.ids[1:]
+    others.handles = np.zeros(len(others.ids), dtype=np.int64)
+    read_speeds(second, others)
+    with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{gone}' is not known"):
+        read_speeds(first, rows)
+
+
+@pytest.mark.sumo
+def test_kept_objects_do_not_survive_a_loaded_state(hilltown, tmp_path):
+    """simulation.loadState replaces every vehicle (SUMO's time goes back): the handles
+    kept before are not used; the speeds are those of the vehicles of the state."""
+    conn = hilltown
+    reader = object_reader(conn)
+    rows, rng = Rows(), np.random.default_rng(4)
+    state = tmp_path / "state.xml"
+    for k in range(100):
+        conn.step()
+        rows.update(conn, rng)
+        read_speeds(reader, rows)
+        if k == 50:
+            conn.api.simulation.saveState(str(state))
+    t = conn.time_s()
+    conn.api.simulation.loadState(str(state))
+    assert conn.time_s() < t
+    rows.ids = [v for v in rows.ids if v in set(conn.api.vehicle.getIDList())]
+    rows.handles = rows.handles[:len(rows.ids)].copy()  # stale handles, some moved rows
+    assert rows.ids
+    assert_array_equal(read_speeds(reader, rows),
+                       [conn.api.vehicle.getSpeed(v) for v in rows.ids])
+
+
+@pytest.mark.sumo
+def test_kept_objects_do_not_survive_their_simulation():
+    """A reader's handles of a closed simulation, read in the next one (the same ids, the
+    reader's epoch and number carried over): looked up again, so the values are the new
+    simulation's."""
+    files = read_sumocfg(HILLTOWN)
+    args = sumo_arguments(files, RunOptions(config=HILLTOWN, end_s=400.0))
+    rows = Rows()
+    carried = None
+    for seed in ("1", "2"):
+        conn = adapter.start(args + ["--seed", seed, "--default.speeddev", "0.3"])
+        try:
+            reader = object_reader(conn)
+            if carried:
+                reader._epoch, reader._token = carried
+            for _ in range(90):
+                conn.step()
+            old = dict(zip(rows.ids, rows.handles.tolist()))
+            rows.ids = list(conn.api.vehicle.getIDList())
+            rows.handles = np.array([old.get(v, 0) for v in rows.ids], dtype=np.int64)
+            assert_array_equal(read_speeds(reader, rows),
+                               [conn.api.vehicle.getSpeed(v) for v in rows.ids])
+            carried = reader._epoch, reader._token
+        finally:
+            conn.close()
+    assert (rows.handles != 0).all()
+
+
+@pytest.mark.sumo
+def test_meso_vehicles_are_read_by_id():
+    """SUMO's mesoscopic vehicles are not MSVehicles: read through libsumo's getSpeed,
+    with no handle kept."""
+    files = read_sumocfg(HILLTOWN)
+    conn = adapter.start(sumo_arguments(files, RunOptions(config=HILLTOWN, end_s=200.0))
+                         + ["--mesosim"])
+    try:
+        reader = object_reader(conn)
+        rows, rng = Rows(), np.random.default_rng(7)
+        compared = 0
+        while conn.running():
+            conn.step()
+            rows.update(conn, rng)
+            assert_array_equal(read_speeds(reader, rows),
+                               [conn.api.vehicle.getSpeed(v) for v in rows.ids])
+            assert (rows.handles == 0).all()
+            compared += len(rows.ids)
+        assert compared > 1000
+    finally:
+        conn.close()
 
 
 @pytest.mark.sumo
@@ -141,6 +322,13 @@ def test_bad_arguments_with_a_bound_module(hilltown):
     from roadload.sim import _sumo_direct
 
     adapter._bulk_getters(hilltown)  # binds
+    assert hilltown._objects
+    with pytest.raises(ValueError, match="int64 buffer"):
+        _sumo_direct.read_speeds(["a"], np.zeros(1), np.empty(1), 0, 1)
+    with pytest.raises(ValueError, match="float64 buffer"):
+        _sumo_direct.read_speeds(["a", "b"], np.zeros(2, np.int64), np.empty(1), 0, 1)
+    with pytest.raises(TypeError):
+        _sumo_direct.read_speeds("ab", np.zeros(2, np.int64), np.empty(2), 0, 1)
     with pytest.raises(ValueError, match="float64 buffer"):
         _sumo_direct.read(0, ["a", "b"], np.empty(1))
     with pytest.raises(ValueError, match="float64 buffer"):
@@ -157,7 +345,8 @@ def test_bad_arguments_with_a_bound_module(hilltown):
 @pytest.mark.sumo
 def test_the_choice(hilltown, monkeypatch):
     """ROADLOAD_LIBSUMO: an unknown value is a user error (one line); direct with traci is
-    refused; swig binds nothing (SWIG's step and getters)."""
+    refused; objects and auto read the vehicle objects, direct only the public C++
+    functions; swig binds nothing (SWIG's step and getters)."""
     monkeypatch.setenv("ROADLOAD_LIBSUMO", "fast")
     with pytest.raises(UserError, match="ROADLOAD_LIBSUMO='fast'"):
         adapter.direct(hilltown)
@@ -169,9 +358,14 @@ def test_the_choice(hilltown, monkeypatch):
 
     with pytest.raises(UserError, match="needs the libsumo backend"):
         adapter.direct(Traci())
+    for kind, objects in (("objects", True), ("direct", False), ("auto", True)):
+        monkeypatch.setenv("ROADLOAD_LIBSUMO", kind)
+        hilltown._direct = False  # bound again, as by a new connection
+        assert adapter.direct(hilltown) is not None and hilltown._objects is objects
+        assert (adapter.StateReader(hilltown)._read_speeds is not None) is objects
     monkeypatch.setenv("ROADLOAD_LIBSUMO", "swig")
     hilltown._direct, hilltown._step = False, None  # bound again, as by a new connection
-    assert adapter.direct(hilltown) is None
+    assert adapter.direct(hilltown) is None and not hilltown._objects
     hilltown.step()
     assert hilltown._step == hilltown.api.simulationStep
 
@@ -209,10 +403,12 @@ def test_the_step_without_the_gil_is_sumos_step(hilltown, monkeypatch):
 @pytest.mark.sumo
 def test_runs_either_way_give_the_same_bits(monkeypatch):
     """hilltown's test demand with wind (so angles are read too): every total of every
-    vehicle and edge equal to the last bit with libsumo's C++ functions (step and reads)
-    and with its Python functions only."""
+    vehicle and edge equal to the last bit with the speeds from SUMO's vehicle objects,
+    with libsumo's public C++ functions (step and reads) and with its Python functions
+    only."""
     books = {}
-    for kind in ("direct", "swig"):
+    for kind in ("objects", "direct", "swig"):
         monkeypatch.setenv("ROADLOAD_LIBSUMO", kind)
         books[kind] = windy_hilltown_books()
+    assert_same_books(books["objects"], books["swig"])
     assert_same_books(books["direct"], books["swig"])

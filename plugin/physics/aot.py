@@ -73,7 +73,7 @@ SIGNATURES = {
         _F1, _F1, "float64", _I1, _F1, _I1, _F1, _F1,
         # first_check, every, traced, have_traced, out, out_check
         "int64", "int64", _B1, "boolean", _I1, _I1]),
-    "move_rows": ("void", [_I1, _I1, _I1, _I1, _F1, _B1, _I1, _F1, _F1]),
+    "move_rows": ("void", [_I1, _I1, _I1, _I1, _F1, _B1, _I1, _F1, _F1, _I1]),
     "open_join": ("void", [
         # slots, tix, speed, code, pos, traced, n0
         _I1, _I1, _F1, _I1, _F1, _B1, "int64",

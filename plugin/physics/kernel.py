@@ -438,7 +438,8 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
 
 
 @_jit
-def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, lane_end):
+def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, lane_end,
+              handle):
     """``a[holes] = a[src]`` for each column of the listener's compute set (one pass
     instead of one NumPy call per column)."""
     for k in range(holes.shape[0]):
@@ -450,6 +451,7 @@ def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, 
         lane_code[h] = lane_code[j]
         lane_pos[h] = lane_pos[j]
         lane_end[h] = lane_end[j]
+        handle[h] = handle[j]
 
 
 @_jit

@@ -19,6 +19,29 @@
 // and lane position, and writes the lane's code among the ids given to bind_lanes (the
 // listener's lane index) instead of the id: no Python string per vehicle.
 //
+// read_speeds(ids, handles, out, epoch, token) reads the speeds of the vehicles of a step
+// without SUMO's lookup of each vehicle by id (a std::map search: about 260 ns a vehicle
+// right after SUMO's step on the Berlin city, against about 20 ns for the speed itself).
+// It keeps, in the caller's int64 array `handles` (one per row, 0 = unknown), the address
+// of each vehicle's SUMO object, found once by libsumo::Helper::getVehicle(id) (the lookup
+// of every libsumo getter), and then reads it as libsumo::Vehicle::getSpeed does:
+// Vehicle::isVisible(veh) ? veh->getSpeed() : INVALID_DOUBLE_VALUE, with MSVehicle's own
+// getSpeed (only for objects whose vtable is MSVehicle's; meso's vehicles keep the
+// lookup). These are SUMO's internal, exported symbols, not libsumo's public API, so bind()
+// checks what it relies on (the symbols, and that libsumo's own MSNet::VehicleStateListener
+// has the vtable layout declared below) and reports whether the object reads are
+// available; without them the adapter reads through the public functions.
+//
+// A kept address is only used while the object is known to be alive. SUMO deletes a
+// departed vehicle only after telling MSNet's vehicle state listeners (ARRIVED, in
+// MSVehicleControl::removePending, also for libsumo's vehicle.remove, which deletes at
+// once, between steps). The module registers such a listener: every vehicle object that
+// any state change names (built, departed, teleported, arrived, rerouted, ...) is looked
+// up by id again at the next read, which raises SUMO's error for a deleted vehicle as
+// libsumo's getters do. All kept addresses are dropped (epoch) when the simulation is
+// another MSNet, when SUMO's time went back (a loaded state), and when another reader
+// (token) read in between, since the first read after a state change consumes it.
+//
 // step(t) calls libsumo::Simulation::step(double), what libsumo.simulationStep calls, but
 // releases Python's GIL while SUMO computes (SWIG's wrapper holds it), so that another
 // Python thread can run meanwhile (roadload.cli.run imports the report modules during a
@@ -30,7 +53,9 @@
 #include <cxxabi.h>
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <exception>
+#include <mutex>
 #include <string>
 #include <typeinfo>
 #include <unordered_map>
@@ -49,6 +74,43 @@ DoubleGetter lane_pos = nullptr;  // libsumo::Vehicle::getLanePosition
 std::unordered_map<std::string, long long> lane_codes;  // lane id -> code (bind_lanes)
 PyObject* sumo_error = nullptr;  // the exception class for SUMO's errors
 PyObject* sumo_fatal = nullptr;  // ... and for libsumo::FatalTraCIError
+
+// SUMO's vehicle objects (read_speeds); C++ member functions called with `this` first
+struct VehicleObjects {
+    void* (*vehicle_of)(const std::string&);  // libsumo::Helper::getVehicle -> MSBaseVehicle*
+    bool (*visible)(const void*);  // libsumo::Vehicle::isVisible(SUMOVehicle const*)
+    double (*speed_of)(const void*);  // MSVehicle::getSpeed() const
+    const void* vptr;  // an MSVehicle's vtable pointer (&vtable for MSVehicle + 2 entries)
+    void* (*net)();  // MSNet::getInstance()
+    void (*add)(void*, void*);  // MSNet::addVehicleStateListener(VehicleStateListener*)
+    void (*remove)(void*, void*);  // MSNet::removeVehicleStateListener(VehicleStateListener*)
+    double (*time)();  // libsumo::Simulation::getTime()
+};
+VehicleObjects objects{};
+bool have_objects = false;
+const double INVALID_DOUBLE_VALUE = -1073741824.0;  // libsumo::INVALID_DOUBLE_VALUE
+
+// The vehicles whose state changed since the last read_speeds (their kept addresses are
+// not used again). Filled during SUMO's step, which runs without the GIL.
+std::mutex touched_mutex;
+std::vector<const void*> touched;
+
+// The layout of MSNet::VehicleStateListener (microsim/MSNet.h): a virtual destructor and
+// vehicleStateChanged(const SUMOVehicle*, MSNet::VehicleState, const std::string&); bind()
+// compares it with libsumo's own listener's vtable.
+class TouchListener {
+public:
+    virtual ~TouchListener() {}
+    virtual void vehicleStateChanged(const void* vehicle, int, const std::string&) {
+        std::lock_guard<std::mutex> lock(touched_mutex);
+        touched.push_back(vehicle);
+    }
+};
+TouchListener* listener = nullptr;  // never deleted: an MSNet may still hold it
+void* listened_net = nullptr;  // the MSNet it is registered with
+long long epoch = 1;  // kept addresses are valid in this epoch only
+long long last_token = 0;  // the reader that read last
+double last_time = -1e300;  // SUMO's time at the last read
 
 // A writable C-contiguous buffer of at least n items of C type T (format one of formats).
 template <typename T>
@@ -76,21 +138,22 @@ bool check_ids(PyObject* ids) {
     return false;
 }
 
-// each(i, id) for every id of the list or tuple ids as a std::string; false with a Python
-// error set where an id is not a str or SUMO raised (SUMO's message, as the exception
-// class given to bind()).
+// each(i, nullptr) for i = 0 .. n - 1; where it returns false (it needs the id), again as
+// each(i, &id) with ids[i] as a std::string, which must then return true. False with a
+// Python error set where an id is not a str or SUMO raised (SUMO's message, as the
+// exception class given to bind()).
 template <typename Each>
-bool for_each_id(PyObject* ids, Each each) {
-    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+bool for_each_handle(PyObject* ids, Py_ssize_t n, Each each) {
     PyObject** items = PySequence_Fast_ITEMS(ids);
     std::string id;
     try {
         for (Py_ssize_t i = 0; i < n; ++i) {
+            if (each(i, nullptr)) continue;
             Py_ssize_t len;
             const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
             if (!s) return false;
             id.assign(s, static_cast<size_t>(len));
-            each(i, id);
+            each(i, &id);
         }
     } catch (const std::exception& e) {
         PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
@@ -102,6 +165,19 @@ bool for_each_id(PyObject* ids, Each each) {
     return true;
 }
 
+// each(i, id) for every id of the list or tuple ids as a std::string; false with a Python
+// error set where an id is not a str or SUMO raised (SUMO's message, as the exception
+// class given to bind()).
+template <typename Each>
+bool for_each_id(PyObject* ids, Each each) {
+    return for_each_handle(ids, PySequence_Fast_GET_SIZE(ids),
+                           [&](Py_ssize_t i, const std::string* id) -> bool {
+                               if (!id) return false;
+                               each(i, *id);
+                               return true;
+                           });
+}
+
 // libsumo::Vehicle::<name>(std::string const&), in the Itanium C++ ABI with libstdc++'s
 // std::__cxx11::basic_string (the ABI of g++ >= 5 and of the manylinux_2_28 wheels).
 std::string mangled(const std::string& name) {
@@ -109,9 +185,78 @@ std::string mangled(const std::string& name) {
            "ERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE";
 }
 
-// bind(path, error_class, fatal_class, names) -> None: resolve libsumo::Vehicle::<name>
+// Registers the listener with the simulation now running (once) and drops every kept
+// address. Throws what MSNet::getInstance throws without a simulation.
+void listen(void* net) {
+    objects.remove(net, listener);  // not there: nothing happens
+    objects.add(net, listener);
+    listened_net = net;
+    std::lock_guard<std::mutex> lock(touched_mutex);
+    touched.clear();
+    ++epoch;
+}
+
+// Finds SUMO's symbols of the vehicle objects in the loaded module at path, checks the
+// listener layout and listens to the simulation now running. "" when the object reads are
+// available, else why not.
+std::string bind_objects(const char* path) {
+    have_objects = false;
+    void* handle = dlopen(path, RTLD_NOW | RTLD_NOLOAD);
+    if (!handle) return "libsumo is not loaded";
+    const char* names[] = {
+        "_ZN7libsumo6Helper10getVehicleERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE",
+        "_ZN7libsumo7Vehicle9isVisibleEPK11SUMOVehicle",
+        "_ZNK9MSVehicle8getSpeedEv",
+        "_ZTV9MSVehicle",
+        "_ZN5MSNet11getInstanceEv",
+        "_ZN5MSNet23addVehicleStateListenerEPNS_20VehicleStateListenerE",
+        "_ZN5MSNet26removeVehicleStateListenerEPNS_20VehicleStateListenerE",
+        "_ZN7libsumo10Simulation7getTimeEv",
+        "_ZTVN7libsumo6Helper20VehicleStateListenerE",
+        "_ZN7libsumo6Helper20VehicleStateListenerD1Ev",
+        "_ZN7libsumo6Helper20VehicleStateListenerD0Ev",
+        "_ZN7libsumo6Helper20VehicleStateListener19vehicleStateChangedEPK11SUMOVehicleN5MSNet12"
+        "VehicleStateERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE",
+    };
+    const int n = sizeof(names) / sizeof(names[0]);
+    void* sym[n];
+    for (int i = 0; i < n; ++i) {
+        sym[i] = dlsym(handle, names[i]);
+        if (!sym[i]) {
+            dlclose(handle);
+            return std::string("SUMO's ") + names[i] + " not found";
+        }
+    }
+    dlclose(handle);
+    // libsumo's own listener: [offset, typeinfo, ~D1, ~D0, vehicleStateChanged]
+    void* const* helper_vtable = static_cast<void* const*>(sym[8]);
+    if (helper_vtable[2] != sym[9] || helper_vtable[3] != sym[10] || helper_vtable[4] != sym[11])
+        return "MSNet::VehicleStateListener's vtable is not laid out as expected";
+    objects.vehicle_of = reinterpret_cast<void* (*)(const std::string&)>(sym[0]);
+    objects.visible = reinterpret_cast<bool (*)(const void*)>(sym[1]);
+    objects.speed_of = reinterpret_cast<double (*)(const void*)>(sym[2]);
+    objects.vptr = static_cast<void* const*>(sym[3]) + 2;
+    objects.net = reinterpret_cast<void* (*)()>(sym[4]);
+    objects.add = reinterpret_cast<void (*)(void*, void*)>(sym[5]);
+    objects.remove = reinterpret_cast<void (*)(void*, void*)>(sym[6]);
+    objects.time = reinterpret_cast<double (*)()>(sym[7]);
+    if (!listener) listener = new TouchListener();
+    try {
+        listen(objects.net());
+    } catch (const std::exception& e) {
+        return std::string("no simulation: ") + e.what();
+    }
+    last_token = 0;
+    last_time = -1e300;
+    have_objects = true;
+    return "";
+}
+
+// bind(path, error_class, fatal_class, names) -> None or str: resolve libsumo::Vehicle::<name>
 // for each of names (in order: read(k, ...) uses the k-th) and libsumo::Simulation::step
-// in the loaded module at path.
+// in the loaded module at path (else OSError); and the vehicle objects of read_speeds,
+// listening to the simulation now running: None when they are available, else a str
+// saying why not (read_speeds then raises).
 PyObject* bind(PyObject*, PyObject* args) {
     const char* path;
     PyObject* error_class;
@@ -167,7 +312,9 @@ PyObject* bind(PyObject*, PyObject* args) {
     Py_INCREF(fatal_class);
     sumo_error = error_class;
     sumo_fatal = fatal_class;
-    Py_RETURN_NONE;
+    std::string why = bind_objects(path);
+    if (why.empty()) Py_RETURN_NONE;
+    return PyUnicode_FromString(why.c_str());
 }
 
 // read(k, ids, out) -> None: out[i] = the k-th bound getter of ids[i], for every i.
@@ -190,6 +337,78 @@ PyObject* read(PyObject*, PyObject* args) {
     PyBuffer_Release(&out);
     if (!ok) return nullptr;
     Py_RETURN_NONE;
+}
+
+// read_speeds(ids, handles, out, epoch, token) -> epoch: out[i] = the speed of ids[i]
+// (libsumo::Vehicle::getSpeed), through the vehicle object kept in handles[i] where it is
+// valid (see the notes at the top), else looked up by ids[i] and kept. epoch is what the
+// caller's previous call returned (0 at first), token the caller's own number (not 0).
+// SUMO's error for an unknown vehicle as read() raises it; the handles read until then
+// are kept.
+PyObject* read_speeds(PyObject*, PyObject* args) {
+    PyObject* ids;
+    PyObject* handles_obj;
+    PyObject* out_obj;
+    long long their_epoch, token;
+    if (!PyArg_ParseTuple(args, "OOOLL", &ids, &handles_obj, &out_obj, &their_epoch, &token))
+        return nullptr;
+    if (!have_objects || getters.empty()) {
+        PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
+        return nullptr;
+    }
+    if (!check_ids(ids)) return nullptr;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    Py_buffer handles_buf, out_buf;
+    if (!typed_buffer<long long>(handles_obj, &handles_buf, "qlL", n, "handles")) return nullptr;
+    if (!typed_buffer<double>(out_obj, &out_buf, "d", n, "out")) {
+        PyBuffer_Release(&handles_buf);
+        return nullptr;
+    }
+    long long* handles = static_cast<long long*>(handles_buf.buf);
+    double* out = static_cast<double*>(out_buf.buf);
+    DoubleGetter speed_by_id = getters[0];  // libsumo::Vehicle::getSpeed (bind's names[0])
+    std::vector<const void*> gone;
+    bool ok = true;
+    try {
+        void* net = objects.net();
+        if (net != listened_net) listen(net);  // another simulation
+        double now = objects.time();
+        if (now < last_time) ++epoch;  // a state loaded: vehicles may have been replaced
+        last_time = now;
+        if (token != last_token) ++epoch;  // another reader consumed the state changes
+        last_token = token;
+        std::lock_guard<std::mutex> lock(touched_mutex);
+        gone.swap(touched);
+    } catch (const std::exception& e) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
+        ok = false;
+    }
+    if (ok) {
+        std::sort(gone.begin(), gone.end());
+        const bool all_stale = their_epoch != epoch;
+        const VehicleObjects& o = objects;
+        ok = for_each_handle(ids, n, [&](Py_ssize_t i, const std::string* id) -> bool {
+            const void* veh = all_stale ? nullptr : reinterpret_cast<const void*>(handles[i]);
+            if (veh && !gone.empty() && std::binary_search(gone.begin(), gone.end(), veh))
+                veh = nullptr;
+            if (!veh) {
+                if (!id) return false;  // ask for the id
+                veh = o.vehicle_of(*id);  // SUMO's error for an unknown id
+                if (*static_cast<const void* const*>(veh) != o.vptr) {  // not an MSVehicle
+                    handles[i] = 0;
+                    out[i] = speed_by_id(*id);
+                    return true;
+                }
+                handles[i] = reinterpret_cast<long long>(veh);
+            }
+            out[i] = o.visible(veh) ? o.speed_of(veh) : INVALID_DOUBLE_VALUE;
+            return true;
+        });
+    }
+    PyBuffer_Release(&handles_buf);
+    PyBuffer_Release(&out_buf);
+    if (!ok) return nullptr;
+    return PyLong_FromLongLong(epoch);
 }
 
 // bind_lanes(lane_ids) -> None: the lane codes of read_lanes (code = index in lane_ids;
@@ -282,10 +501,13 @@ PyObject* step(PyObject*, PyObject* args) {
 
 PyMethodDef methods[] = {
     {"bind", bind, METH_VARARGS,
-     "bind(path, error_class, fatal_class, names): find libsumo's functions in the loaded "
-     "module"},
+     "bind(path, error_class, fatal_class, names) -> None or why the vehicle objects are "
+     "not available: find libsumo's functions in the loaded module"},
     {"read", read, METH_VARARGS,
      "read(k, ids, out): out[i] = the k-th bound getter of ids[i]"},
+    {"read_speeds", read_speeds, METH_VARARGS,
+     "read_speeds(ids, handles, out, epoch, token) -> epoch: the speeds through the kept "
+     "vehicle objects"},
     {"bind_lanes", bind_lanes, METH_VARARGS,
      "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},
     {"read_lanes", read_lanes, METH_VARARGS,

@@ -46,6 +46,20 @@ after SUMO's step) a speed costs about 180 ns a vehicle instead of 360 ns. The m
 also runs SUMO's step with Python's GIL released (:meth:`Connection.step`). Where the
 module is missing or does not find the functions (another C++ ABI), the reader maps
 SWIG's getters and the step is libsumo's. ``ROADLOAD_LIBSUMO`` chooses (:func:`direct`).
+
+SUMO's vehicle objects, no lookup by id
+---------------------------------------
+Most of what is left of a speed read is SUMO's search for the vehicle by id in its
+vehicle dictionary (a ``std::map``): on the city, right after SUMO's step, about 260 ns
+a vehicle, against about 20 ns to read the speed from the vehicle's object. So the
+listener's per-step speed read (:meth:`StateReader.read` with ``handles``) keeps each
+vehicle's object address in a column of its compute set and reads the speed from it as
+``libsumo::Vehicle::getSpeed`` does. These are SUMO's internal (exported) symbols, not
+libsumo's public API: the module checks what it relies on at bind time, and looks a
+vehicle up by id again whenever SUMO has told its vehicle state listeners anything about
+it (SUMO deletes no departed vehicle without telling them first), after a loaded state,
+in another simulation, and when another reader read in between. Without the symbols the
+reads go through the public functions above, with the same values.
 """
 
 from __future__ import annotations
@@ -57,7 +71,7 @@ import os
 import subprocess
 import sys
 import tempfile
-from itertools import repeat
+from itertools import count, repeat
 from pathlib import Path
 from typing import NamedTuple
 
@@ -173,6 +187,7 @@ class Connection:
         self._capture = capture
         self._closed = False
         self._direct = False  # roadload.sim._sumo_direct, bound on first use (direct())
+        self._objects = False  # ... and whether it reads SUMO's vehicle objects
         self._step = None  # the step function (Connection.step)
 
     def _guard(self):
@@ -444,7 +459,7 @@ def _getters(conn: Connection, domain: str, methods) -> tuple:
     return tuple(getattr(api, m) for m in methods)
 
 
-DIRECT = ("auto", "direct", "swig")
+DIRECT = ("auto", "objects", "direct", "swig")
 #: The float getters of libsumo.vehicle that the bulk reads call (their C++ names).
 BULK_GETTERS = ("getSpeed", "getAcceleration", "getLanePosition", "getAngle", "getSlope")
 
@@ -453,8 +468,11 @@ def direct(conn: Connection):
     """``roadload.sim._sumo_direct`` bound to ``conn``'s libsumo (module notes: bulk reads
     of :data:`BULK_GETTERS`, SUMO's step without the GIL), or None: traci, the module not
     built, or libsumo without the functions (an INFO line says why). Bound once a
-    connection. ``ROADLOAD_LIBSUMO`` chooses: ``auto`` (default), ``direct`` (the module,
-    else a :class:`UserError`), ``swig`` (libsumo's Python functions only)."""
+    connection; ``conn._objects`` says whether the speeds are read from SUMO's vehicle
+    objects (module notes). ``ROADLOAD_LIBSUMO`` chooses: ``auto`` (default: the best
+    available), ``objects`` (the module with the vehicle objects), ``direct`` (the
+    module's public-API functions only), ``swig`` (libsumo's Python functions only);
+    ``objects`` and ``direct`` give a :class:`UserError` where they are not available."""
     if conn._direct is not False:
         return conn._direct
     choice = os.environ.get("ROADLOAD_LIBSUMO", "auto").strip().lower() or "auto"
@@ -462,9 +480,10 @@ def direct(conn: Connection):
         raise UserError(f"environment variable ROADLOAD_LIBSUMO={choice!r}: expected "
                         f"{', '.join(DIRECT)}")
     mod = None
+    objects = False
     if conn.backend != "libsumo":
-        if choice == "direct":
-            raise UserError("ROADLOAD_LIBSUMO=direct: needs the libsumo backend")
+        if choice in ("objects", "direct"):
+            raise UserError(f"ROADLOAD_LIBSUMO={choice}: needs the libsumo backend")
     elif choice != "swig":
         try:
             from roadload.sim import _sumo_direct as mod
@@ -472,15 +491,23 @@ def direct(conn: Connection):
             raw = getattr(conn.api, "_libsumo", None)
             if raw is None or not getattr(raw, "__file__", None):
                 raise ImportError("libsumo has no extension module file")
-            mod.bind(raw.__file__, conn.api.TraCIException, conn.api.FatalTraCIError,
-                     list(BULK_GETTERS))
+            why_not = mod.bind(raw.__file__, conn.api.TraCIException,
+                               conn.api.FatalTraCIError, list(BULK_GETTERS))
         except (ImportError, OSError) as exc:
-            if choice == "direct":
-                raise UserError(f"ROADLOAD_LIBSUMO=direct: libsumo's C++ functions are not "
+            if choice in ("objects", "direct"):
+                raise UserError(f"ROADLOAD_LIBSUMO={choice}: libsumo's C++ functions are not "
                                 f"available ({exc})") from None
             log.info("libsumo through its Python functions only (%s)", exc)
             mod = None
+        else:
+            objects = why_not is None and choice != "direct"
+            if why_not is not None:
+                if choice == "objects":
+                    raise UserError(f"ROADLOAD_LIBSUMO=objects: SUMO's vehicle objects are "
+                                    f"not available ({why_not})")
+                log.info("speeds through libsumo's C++ functions (%s)", why_not)
     conn._direct = mod
+    conn._objects = objects
     return mod
 
 
@@ -504,6 +531,9 @@ def _bulk_getters(conn: Connection) -> tuple:
         return get
 
     return tuple(bulk(k) for k in range(len(BULK_GETTERS)))
+
+
+_READER_TOKENS = count(1)
 
 
 class StateReader:
@@ -538,6 +568,11 @@ class StateReader:
             "getDepartedIDList", "getArrivedIDList", "getStartingTeleportIDList",
             "getEndingTeleportIDList"))
         self._info = _getters(conn, "vehicle", ("getTypeID", "getRouteID", "getRoute"))
+        # the speeds through SUMO's vehicle objects (read with handles), else None
+        self._read_speeds = (direct(conn).read_speeds if getattr(conn, "_objects", False)
+                             else None)
+        self._epoch = 0  # read_speeds: the handles are valid in this epoch
+        self._token = next(_READER_TOKENS)
 
     def events(self) -> StepEvents:
         dep, arr, t_start, t_end = self._events
@@ -590,16 +625,23 @@ class StateReader:
         """Lane id and lane position of ``ids`` (direct getters, with either backend). [m]"""
         return list(map(self._lane_id, ids)), self.positions(ids)
 
-    def read(self, ids, pos: bool = True, lanes: bool = True) -> VehicleState:
+    def read(self, ids, pos: bool = True, lanes: bool = True, handles=None) -> VehicleState:
         """Speed, acceleration, lane and lane position (and angle, slope) of ``ids``.
 
         ``pos=False`` skips the lane position (``pos_m`` is then None), ``lanes=False``
-        the lane (``lane_ids`` is then None; with getters only).
+        the lane (``lane_ids`` is then None; with getters only). ``handles``: an int64
+        array of ``len(ids)`` that the reader owns (0 for a new vehicle; moved with its
+        vehicle, between calls of this reader only), where it keeps each vehicle's SUMO
+        object to read the speed from without a lookup by id (module notes).
         """
         n = len(ids)
         if self.mode == "getters":
             gs, ga, gp, gang, gsl = self._bulk
-            speed = gs(ids)
+            if handles is not None and self._read_speeds is not None:
+                speed = np.empty(n)
+                self._epoch = self._read_speeds(ids, handles, speed, self._epoch, self._token)
+            else:
+                speed = gs(ids)
             accel = ga(ids) if self.accel else None
             lanes = list(map(self._lane_id, ids)) if lanes else None
             pos = gp(ids) if pos else None

@@ -64,8 +64,10 @@ class _ComputeSet:
     """The vehicles computed every step, packed densely (order changes by swap-remove).
 
     Holds each vehicle's slot in the accounting tables, its vType index, its last
-    speed, its trace flag and (``lane_reads="on-change"``) its lane code, advanced lane
-    position and re-read position, so that a step needs no gather: the arrays are
+    speed, its trace flag, (``lane_reads="on-change"``) its lane code, advanced lane
+    position and re-read position, and the handle by which the adapter's reader finds
+    its SUMO vehicle (:meth:`roadload.sim.adapter.StateReader.read`), so that a step needs
+    no gather: the arrays are
     contiguous views ``[:n]``. A departure appends; arrivals move vehicles from the end
     into the holes, all columns at once. (The accounting slots stay stable.)
     """
@@ -74,7 +76,8 @@ class _ComputeSet:
                ("traced", bool),
                ("lane_code", np.int64),  # lanes="on-change": the lane code kept between reads
                ("lane_pos", float),      # ... and the lane position, advanced by v·Δt
-               ("lane_end", float))      # ... the position from which the lane is read again
+               ("lane_end", float),      # ... the position from which the lane is read again
+               ("handle", np.int64))     # the reader's handle of the vehicle (0: none yet)
 
     def __init__(self, capacity: int = 256):
         self.n = 0
@@ -126,6 +129,7 @@ class _ComputeSet:
             self.pos[vid] = n + j
         self.ids.extend(ids)
         self.n = n + len(ids)
+        self.cols["handle"][n:self.n] = 0  # the row may have held a gone vehicle's
 
     def remove(self, ids) -> None:
         gone = [i for i in map(self.pos.pop, ids, repeat(None)) if i is not None]
@@ -555,7 +559,8 @@ class RoadLoadListener(EnergyBook):
         want_pos = not on_change and (
             self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
         try:
-            st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change)
+            st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change,
+                                  handles=cs.col("handle"))
         except Exception as exc:  # a vehicle removed between steps (e.g. over traci)
             from roadload.sim.adapter import is_sumo_error, vehicle_ids
 
@@ -568,7 +573,8 @@ class RoadLoadListener(EnergyBook):
             self._close(gone, time_s, "removed")
             if not cs.n:
                 return
-            st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change)
+            st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change,
+                                  handles=cs.col("handle"))
         traced = cs.col("traced") if self.trace_ids else None
         if on_change:
             code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
