@@ -42,6 +42,13 @@
 // another MSNet, when SUMO's time went back (a loaded state), and when another reader
 // (token) read in between, since the first read after a state change consumes it.
 //
+// read_lanes_at(ids, handles, codes, pos, epoch, token) reads the lane code and lane
+// position of some of those rows (a gather of the handles; the listener's re-reads) the
+// same way: libsumo's getLaneID and getLanePosition (MSVehicle's isOnRoad, getLane,
+// getPositionOnLane, MSBaseVehicle's isParking) with the lane's object mapped to its code
+// (the lanes of bind_lanes, found by MSLane::dictionary). It uses the state changes
+// without consuming them, so it may come before or after read_speeds.
+//
 // step(t) calls libsumo::Simulation::step(double), what libsumo.simulationStep calls, but
 // releases Python's GIL while SUMO computes (SWIG's wrapper holds it), so that another
 // Python thread can run meanwhile (roadload.cli.run imports the report modules during a
@@ -85,6 +92,11 @@ struct VehicleObjects {
     void (*add)(void*, void*);  // MSNet::addVehicleStateListener(VehicleStateListener*)
     void (*remove)(void*, void*);  // MSNet::removeVehicleStateListener(VehicleStateListener*)
     double (*time)();  // libsumo::Simulation::getTime()
+    bool (*on_road)(const void*);  // MSVehicle::isOnRoad() const
+    bool (*parking)(const void*);  // MSBaseVehicle::isParking() const
+    const void* (*lane)(const void*);  // MSVehicle::getLane() const -> MSLane*
+    double (*lane_pos)(const void*);  // MSVehicle::getPositionOnLane() const
+    void* (*lane_named)(const std::string&);  // MSLane::dictionary(id) -> MSLane* or nullptr
 };
 VehicleObjects objects{};
 bool have_objects = false;
@@ -109,6 +121,9 @@ public:
 TouchListener* listener = nullptr;  // never deleted: an MSNet may still hold it
 void* listened_net = nullptr;  // the MSNet it is registered with
 long long epoch = 1;  // kept addresses are valid in this epoch only
+long long nets = 0;  // listen() calls: which simulation the lane objects below belong to
+std::unordered_map<const void*, long long> lane_object_codes;  // MSLane* -> code
+long long lane_objects_net = -1;  // the value of nets they were found in
 long long last_token = 0;  // the reader that read last
 double last_time = -1e300;  // SUMO's time at the last read
 
@@ -191,6 +206,7 @@ void listen(void* net) {
     objects.remove(net, listener);  // not there: nothing happens
     objects.add(net, listener);
     listened_net = net;
+    ++nets;
     std::lock_guard<std::mutex> lock(touched_mutex);
     touched.clear();
     ++epoch;
@@ -217,6 +233,11 @@ std::string bind_objects(const char* path) {
         "_ZN7libsumo6Helper20VehicleStateListenerD0Ev",
         "_ZN7libsumo6Helper20VehicleStateListener19vehicleStateChangedEPK11SUMOVehicleN5MSNet12"
         "VehicleStateERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE",
+        "_ZNK9MSVehicle8isOnRoadEv",
+        "_ZNK13MSBaseVehicle9isParkingEv",
+        "_ZNK9MSVehicle7getLaneEv",
+        "_ZNK9MSVehicle17getPositionOnLaneEv",
+        "_ZN6MSLane10dictionaryERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE",
     };
     const int n = sizeof(names) / sizeof(names[0]);
     void* sym[n];
@@ -240,6 +261,11 @@ std::string bind_objects(const char* path) {
     objects.add = reinterpret_cast<void (*)(void*, void*)>(sym[5]);
     objects.remove = reinterpret_cast<void (*)(void*, void*)>(sym[6]);
     objects.time = reinterpret_cast<double (*)()>(sym[7]);
+    objects.on_road = reinterpret_cast<bool (*)(const void*)>(sym[12]);
+    objects.parking = reinterpret_cast<bool (*)(const void*)>(sym[13]);
+    objects.lane = reinterpret_cast<const void* (*)(const void*)>(sym[14]);
+    objects.lane_pos = reinterpret_cast<double (*)(const void*)>(sym[15]);
+    objects.lane_named = reinterpret_cast<void* (*)(const std::string&)>(sym[16]);
     if (!listener) listener = new TouchListener();
     try {
         listen(objects.net());
@@ -339,36 +365,14 @@ PyObject* read(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
-// read_speeds(ids, handles, out, epoch, token) -> epoch: out[i] = the speed of ids[i]
-// (libsumo::Vehicle::getSpeed), through the vehicle object kept in handles[i] where it is
-// valid (see the notes at the top), else looked up by ids[i] and kept. epoch is what the
-// caller's previous call returned (0 at first), token the caller's own number (not 0).
-// SUMO's error for an unknown vehicle as read() raises it; the handles read until then
-// are kept.
-PyObject* read_speeds(PyObject*, PyObject* args) {
-    PyObject* ids;
-    PyObject* handles_obj;
-    PyObject* out_obj;
-    long long their_epoch, token;
-    if (!PyArg_ParseTuple(args, "OOOLL", &ids, &handles_obj, &out_obj, &their_epoch, &token))
-        return nullptr;
-    if (!have_objects || getters.empty()) {
-        PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
-        return nullptr;
-    }
-    if (!check_ids(ids)) return nullptr;
-    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
-    Py_buffer handles_buf, out_buf;
-    if (!typed_buffer<long long>(handles_obj, &handles_buf, "qlL", n, "handles")) return nullptr;
-    if (!typed_buffer<double>(out_obj, &out_buf, "d", n, "out")) {
-        PyBuffer_Release(&handles_buf);
-        return nullptr;
-    }
-    long long* handles = static_cast<long long*>(handles_buf.buf);
-    double* out = static_cast<double*>(out_buf.buf);
-    DoubleGetter speed_by_id = getters[0];  // libsumo::Vehicle::getSpeed (bind's names[0])
+// Which kept handles a read may use (the notes at the top): none (all_stale), or those not
+// named by a state change (gone, sorted). consume: the read covers all the caller's rows
+// (read_speeds), which then no longer need the state changes. False with a Python error.
+struct Validity {
+    bool all_stale = false;
     std::vector<const void*> gone;
-    bool ok = true;
+};
+bool validity(long long their_epoch, long long token, bool consume, Validity& v) {
     try {
         void* net = objects.net();
         if (net != listened_net) listen(net);  // another simulation
@@ -378,37 +382,158 @@ PyObject* read_speeds(PyObject*, PyObject* args) {
         if (token != last_token) ++epoch;  // another reader consumed the state changes
         last_token = token;
         std::lock_guard<std::mutex> lock(touched_mutex);
-        gone.swap(touched);
+        if (consume)
+            v.gone.swap(touched);
+        else
+            v.gone = touched;
     } catch (const std::exception& e) {
         PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
-        ok = false;
+        return false;
     }
-    if (ok) {
-        std::sort(gone.begin(), gone.end());
-        const bool all_stale = their_epoch != epoch;
-        const VehicleObjects& o = objects;
-        ok = for_each_handle(ids, n, [&](Py_ssize_t i, const std::string* id) -> bool {
-            const void* veh = all_stale ? nullptr : reinterpret_cast<const void*>(handles[i]);
-            if (veh && !gone.empty() && std::binary_search(gone.begin(), gone.end(), veh))
-                veh = nullptr;
-            if (!veh) {
-                if (!id) return false;  // ask for the id
-                veh = o.vehicle_of(*id);  // SUMO's error for an unknown id
-                if (*static_cast<const void* const*>(veh) != o.vptr) {  // not an MSVehicle
-                    handles[i] = 0;
-                    out[i] = speed_by_id(*id);
-                    return true;
-                }
-                handles[i] = reinterpret_cast<long long>(veh);
+    std::sort(v.gone.begin(), v.gone.end());
+    v.all_stale = their_epoch != epoch;
+    return true;
+}
+
+// For each row i: fast(i, veh) with the vehicle's MSVehicle object, kept in handles[i]
+// where that is valid, else looked up by ids[i] and kept; by_id(i, id) for a vehicle that
+// is not an MSVehicle (handle 0). Errors as for_each_handle.
+template <typename Fast, typename ById>
+bool for_each_vehicle(PyObject* ids, Py_ssize_t n, long long* handles, const Validity& v,
+                      Fast fast, ById by_id) {
+    return for_each_handle(ids, n, [&](Py_ssize_t i, const std::string* id) -> bool {
+        const void* veh = v.all_stale ? nullptr : reinterpret_cast<const void*>(handles[i]);
+        if (veh && !v.gone.empty() && std::binary_search(v.gone.begin(), v.gone.end(), veh))
+            veh = nullptr;
+        if (!veh) {
+            if (!id) return false;  // ask for the id
+            veh = objects.vehicle_of(*id);  // SUMO's error for an unknown id
+            if (*static_cast<const void* const*>(veh) != objects.vptr) {  // not an MSVehicle
+                handles[i] = 0;
+                by_id(i, *id);
+                return true;
             }
-            out[i] = o.visible(veh) ? o.speed_of(veh) : INVALID_DOUBLE_VALUE;
-            return true;
-        });
+            handles[i] = reinterpret_cast<long long>(veh);
+        }
+        fast(i, veh);
+        return true;
+    });
+}
+
+// The arguments common to the object reads: ids, the handles buffer, the epoch and token.
+bool object_read_start(PyObject* ids, PyObject* handles_obj, Py_buffer* handles_buf) {
+    if (!have_objects || getters.empty()) {
+        PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
+        return false;
     }
+    if (!check_ids(ids)) return false;
+    return typed_buffer<long long>(handles_obj, handles_buf, "qlL",
+                                   PySequence_Fast_GET_SIZE(ids), "handles");
+}
+
+// read_speeds(ids, handles, out, epoch, token) -> epoch: out[i] = the speed of ids[i]
+// (libsumo::Vehicle::getSpeed), through the vehicle object kept in handles[i] where it is
+// valid (see the notes at the top), else looked up by ids[i] and kept. handles are all
+// the caller's rows; epoch is what the caller's previous call returned (0 at first),
+// token the caller's own number (not 0). SUMO's error for an unknown vehicle as read()
+// raises it; the handles read until then are kept.
+PyObject* read_speeds(PyObject*, PyObject* args) {
+    PyObject* ids;
+    PyObject* handles_obj;
+    PyObject* out_obj;
+    long long their_epoch, token;
+    if (!PyArg_ParseTuple(args, "OOOLL", &ids, &handles_obj, &out_obj, &their_epoch, &token))
+        return nullptr;
+    Py_buffer handles_buf, out_buf;
+    if (!object_read_start(ids, handles_obj, &handles_buf)) return nullptr;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    if (!typed_buffer<double>(out_obj, &out_buf, "d", n, "out")) {
+        PyBuffer_Release(&handles_buf);
+        return nullptr;
+    }
+    double* out = static_cast<double*>(out_buf.buf);
+    Validity v;
+    bool ok = validity(their_epoch, token, true, v) &&
+              for_each_vehicle(
+                  ids, n, static_cast<long long*>(handles_buf.buf), v,
+                  [&](Py_ssize_t i, const void* veh) {
+                      out[i] = objects.visible(veh) ? objects.speed_of(veh) : INVALID_DOUBLE_VALUE;
+                  },
+                  [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); });
     PyBuffer_Release(&handles_buf);
     PyBuffer_Release(&out_buf);
     if (!ok) return nullptr;
     return PyLong_FromLongLong(epoch);
+}
+
+// The lane code (-1: not among bind_lanes' lanes) and lane position of vehicle id through
+// libsumo's getLaneID and getLanePosition.
+void lane_by_id(const std::string& id, long long& code, double& pos) {
+    auto found = lane_codes.find(lane_of(id));
+    code = found == lane_codes.end() ? -1 : found->second;
+    pos = lane_pos(id);
+}
+
+// The lane code of an MSLane object (-1: not among bind_lanes' lanes), the lanes found in
+// the simulation now running.
+long long lane_object_code(const void* lane) {
+    if (lane_objects_net != nets) {
+        std::unordered_map<const void*, long long> codes;
+        codes.reserve(lane_codes.size());
+        for (const auto& named : lane_codes) {
+            const void* obj = objects.lane_named(named.first);
+            if (obj) codes.emplace(obj, named.second);
+        }
+        lane_object_codes.swap(codes);
+        lane_objects_net = nets;
+    }
+    auto found = lane_object_codes.find(lane);
+    return found == lane_object_codes.end() ? -1 : found->second;
+}
+
+// read_lanes_at(ids, handles, codes, pos, epoch, token) -> None: read_lanes() of some of
+// the caller's rows (handles: theirs, gathered; the handles looked up are written there),
+// through their kept vehicle objects. The state changes are not consumed.
+PyObject* read_lanes_at(PyObject*, PyObject* args) {
+    PyObject* ids;
+    PyObject* handles_obj;
+    PyObject* codes_obj;
+    PyObject* pos_obj;
+    long long their_epoch, token;
+    if (!PyArg_ParseTuple(args, "OOOOLL", &ids, &handles_obj, &codes_obj, &pos_obj,
+                          &their_epoch, &token))
+        return nullptr;
+    Py_buffer handles_buf, codes_buf, pos_buf;
+    if (!object_read_start(ids, handles_obj, &handles_buf)) return nullptr;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    if (!typed_buffer<long long>(codes_obj, &codes_buf, "qlL", n, "codes")) {
+        PyBuffer_Release(&handles_buf);
+        return nullptr;
+    }
+    if (!typed_buffer<double>(pos_obj, &pos_buf, "d", n, "pos")) {
+        PyBuffer_Release(&handles_buf);
+        PyBuffer_Release(&codes_buf);
+        return nullptr;
+    }
+    long long* codes = static_cast<long long*>(codes_buf.buf);
+    double* pos = static_cast<double*>(pos_buf.buf);
+    Validity v;
+    bool ok = validity(their_epoch, token, false, v) &&
+              for_each_vehicle(
+                  ids, n, static_cast<long long*>(handles_buf.buf), v,
+                  [&](Py_ssize_t i, const void* veh) {
+                      // libsumo's getLaneID and getLanePosition
+                      const bool on_road = objects.on_road(veh);
+                      codes[i] = on_road ? lane_object_code(objects.lane(veh)) : -1;
+                      pos[i] = on_road || objects.parking(veh) ? objects.lane_pos(veh)
+                                                               : INVALID_DOUBLE_VALUE;
+                  },
+                  [&](Py_ssize_t i, const std::string& id) { lane_by_id(id, codes[i], pos[i]); });
+    PyBuffer_Release(&handles_buf);
+    PyBuffer_Release(&codes_buf);
+    PyBuffer_Release(&pos_buf);
+    if (!ok) return nullptr;
+    Py_RETURN_NONE;
 }
 
 // bind_lanes(lane_ids) -> None: the lane codes of read_lanes (code = index in lane_ids;
@@ -433,6 +558,7 @@ PyObject* bind_lanes(PyObject*, PyObject* args) {
     }
     Py_DECREF(seq);
     lane_codes.swap(codes);
+    lane_objects_net = -1;  // found again at the next read_lanes_at
     Py_RETURN_NONE;
 }
 
@@ -458,9 +584,7 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
     long long* codes = static_cast<long long*>(codes_out.buf);
     double* pos = static_cast<double*>(pos_out.buf);
     bool ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) {
-        auto found = lane_codes.find(lane_of(id));
-        codes[i] = found == lane_codes.end() ? -1 : found->second;
-        pos[i] = lane_pos(id);
+        lane_by_id(id, codes[i], pos[i]);
     });
     PyBuffer_Release(&codes_out);
     PyBuffer_Release(&pos_out);
@@ -507,6 +631,9 @@ PyMethodDef methods[] = {
      "read(k, ids, out): out[i] = the k-th bound getter of ids[i]"},
     {"read_speeds", read_speeds, METH_VARARGS,
      "read_speeds(ids, handles, out, epoch, token) -> epoch: the speeds through the kept "
+     "vehicle objects"},
+    {"read_lanes_at", read_lanes_at, METH_VARARGS,
+     "read_lanes_at(ids, handles, codes, pos, epoch, token): read_lanes through the kept "
      "vehicle objects"},
     {"bind_lanes", bind_lanes, METH_VARARGS,
      "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},

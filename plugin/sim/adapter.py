@@ -594,8 +594,10 @@ class StateReader:
         """Current speed of ``ids``. [m/s]"""
         return self._bulk[0](ids)
 
-    def positions(self, ids) -> np.ndarray:
-        """Lane position of ``ids``. [m]"""
+    def positions(self, ids, handles=None) -> np.ndarray:
+        """Lane position of ``ids``. [m] ``handles``: see :meth:`lane_codes_at`."""
+        if handles is not None and self._read_speeds is not None:
+            return self.lane_codes_at(ids, handles)[1]
         return self._bulk[2](ids)
 
     def bind_lanes(self, code_of: dict) -> None:
@@ -609,14 +611,20 @@ class StateReader:
                 names[code] = name
             mod.bind_lanes(names)
 
-    def lane_codes_at(self, ids) -> tuple[np.ndarray, np.ndarray]:
+    def lane_codes_at(self, ids, handles=None) -> tuple[np.ndarray, np.ndarray]:
         """The lane code (:meth:`bind_lanes`; −1: a lane not among them) and lane position
-        of ``ids``: (int64 array, float array [m]); no lane id strings."""
+        of ``ids``: (int64 array, float array [m]); no lane id strings. ``handles``: an
+        int64 array of ``len(ids)``, these vehicles' handles of :meth:`read` (a gather,
+        0 for vehicles not read yet), read through, and completed, where the reader reads
+        SUMO's vehicle objects (the caller may keep them for :meth:`read`)."""
         n = len(ids)
         mod = direct(self.conn)
         if mod is not None:
             codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
-            mod.read_lanes(ids, codes, pos)
+            if handles is not None and self._read_speeds is not None:
+                mod.read_lanes_at(ids, handles, codes, pos, self._epoch, self._token)
+            else:
+                mod.read_lanes(ids, codes, pos)
             return codes, pos
         lane_ids, pos = self.places(ids)
         return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, n), pos

@@ -100,7 +100,7 @@ class _ComputeSet:
         self._arrays = list(self.cols.values())
 
     def add(self, ids, slots, vtype, speed, traced, lane_code=-1, lane_pos=np.nan,
-            lane_end=-np.inf) -> None:
+            lane_end=-np.inf, handles=None) -> None:
         k = len(ids)
         if not k:
             return
@@ -113,7 +113,7 @@ class _ComputeSet:
         c["lane_code"][sl] = lane_code
         c["lane_pos"][sl] = lane_pos
         c["lane_end"][sl] = lane_end
-        self.extend(ids)
+        self.extend(ids, handles)
 
     def reserve(self, k: int) -> int:
         """Room for ``k`` more vehicles; returns the row of the first (their columns are
@@ -122,14 +122,16 @@ class _ComputeSet:
             self._grow(self.capacity * 2)
         return self.n
 
-    def extend(self, ids) -> None:
-        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ..."""
+    def extend(self, ids, handles=None) -> None:
+        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ... but for
+        their reader's ``handles`` (None: none yet)."""
         n = self.n
         for j, vid in enumerate(ids):
             self.pos[vid] = n + j
         self.ids.extend(ids)
         self.n = n + len(ids)
-        self.cols["handle"][n:self.n] = 0  # the row may have held a gone vehicle's
+        # (without handles: 0, for the row may have held a gone vehicle's)
+        self.cols["handle"][n:self.n] = 0 if handles is None else handles
 
     def remove(self, ids) -> None:
         gone = [i for i in map(self.pos.pop, ids, repeat(None)) if i is not None]
@@ -303,7 +305,8 @@ class CompiledStepper(NumpyStepper):
         if len(keep) < len(ids):
             ids = [ids[k] for k in keep]
             speeds = speeds[keep]
-        code, pos = lis.reader.lane_codes_at(ids)
+        handles = np.zeros(len(ids), dtype=np.int64)
+        code, pos = lis.reader.lane_codes_at(ids, handles)
         traced = np.array([v in lis.trace_ids for v in ids] if lis.trace_ids
                           else [False] * len(ids), dtype=bool)
         cs, t, types = lis._cs, lis.table, lis._type_arrays
@@ -316,7 +319,7 @@ class CompiledStepper(NumpyStepper):
             c["slot"], c["vtype"], c["last_speed"], c["traced"], c["lane_code"],
             c["lane_pos"], c["lane_end"], lis._lane_end, lis.exact_climb and lis._need_pos,
             lis._lane_rows, lis._piece_rows)
-        cs.extend(ids)
+        cs.extend(ids, handles)
 
     def account(self, time_s: float, st, code, pos_m, lane_ids, traced) -> None:
         lis = self.lis
@@ -504,9 +507,10 @@ class RoadLoadListener(EnergyBook):
         traced = (np.array([v in self.trace_ids for v in ids], dtype=bool) if self.trace_ids
                   else False)
         if self._joins_read_places():
-            code, pos = self.reader.lane_codes_at(ids)
+            handles = np.zeros(len(ids), dtype=np.int64)
+            code, pos = self.reader.lane_codes_at(ids, handles)
             self._cs.add(ids, slots, self.slot_types[slots], speeds, traced, code, pos,
-                         self._lane_end[code])
+                         self._lane_end[code], handles)
             if self._need_pos:  # where the first counted step's climb starts
                 self.seen_at(slots, code, pos)
         else:
@@ -605,7 +609,10 @@ class RoadLoadListener(EnergyBook):
             # the check: a vehicle short of its lane's end is where v·Δt put it; one
             # that is not has its lane read too (and the rule below ends "on-change")
             ids = cs.ids
-            at = self.reader.positions([ids[i] for i in checked.tolist()])
+            handles = cs.col("handle")
+            sub_handles = handles[checked]
+            at = self.reader.positions([ids[i] for i in checked.tolist()], sub_handles)
+            handles[checked] = sub_handles
             self.lane_checks += checked.size
             off = self.stepper.strays(checked, at, pos)
             if off.size:
@@ -619,7 +626,10 @@ class RoadLoadListener(EnergyBook):
                 read_ids, read_pos = self.reader.places(sub)
                 read_code = self.lane_codes(read_ids)
             else:
-                read_code, read_pos = self.reader.lane_codes_at(sub)
+                handles = cs.col("handle")
+                sub_handles = handles[idx]
+                read_code, read_pos = self.reader.lane_codes_at(sub, sub_handles)
+                handles[idx] = sub_handles
             self.lane_rereads += idx.size
             if not self.stepper.store_rereads(idx, code, pos, end, read_code, read_pos):
                 log.warning("lane positions do not advance by v·Δt (ballistic update, or "
