@@ -124,9 +124,10 @@ def test_speeds_from_vehicle_objects_are_libsumos_getspeed(hilltown):
 @pytest.mark.sumo
 def test_a_removed_vehicle_is_not_read_from_its_freed_object(hilltown):
     """libsumo's vehicle.remove deletes a departed vehicle at once, between steps: the next
-    read raises SUMO's error for it, as libsumo's getter does (the listener's "removed"
-    path), though its handle was valid a moment before; the other vehicles read on; a
-    vehicle added after it (maybe in its memory) reads as itself."""
+    read of its lane or of its speed raises SUMO's error for it, as libsumo's getters do
+    (the listener's "removed" path), though its handle was valid a moment before; the
+    other vehicles read on; a vehicle added after it (maybe in its memory) reads as
+    itself."""
     conn = hilltown
     reader = object_reader(conn)
     rows, rng = Rows(), np.random.default_rng(1)
@@ -138,6 +139,9 @@ def test_a_removed_vehicle_is_not_read_from_its_freed_object(hilltown):
     conn.api.route.add("newcomer.r", conn.api.vehicle.getRoute(gone))
     vtype = conn.api.vehicle.getTypeID(gone)
     conn.api.vehicle.remove(gone)
+    k = rows.ids.index(gone)
+    with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{gone}' is not known"):
+        reader.lane_codes_at([gone], rows.handles[k:k + 1].copy())
     with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{gone}' is not known"):
         read_speeds(reader, rows)
     conn.api.vehicle.add("newcomer", "newcomer.r", typeID=vtype)
@@ -251,7 +255,8 @@ def test_meso_vehicles_are_read_by_id():
 def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
     """Every vehicle of 300 s of hilltown: read_lanes' code is the code of libsumo's lane
     id among the lanes bound (−1 for the lanes left out: here every third, and the
-    junction lanes), its position libsumo's lane position."""
+    junction lanes), its position libsumo's lane position; so are read_lanes_at's from
+    the vehicle objects, for a third of the rows (moving as in the listener) each step."""
     from roadload.sim import _sumo_direct
 
     conn = hilltown
@@ -264,8 +269,11 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
     fallback = adapter.StateReader(conn)
     fallback.bind_lanes(code_of)
     fallback.conn = type("NoDirect", (), {"_direct": None, "backend": "libsumo"})()
+    objects = object_reader(conn)
+    objects.bind_lanes(code_of)
+    rows, rng = Rows(), np.random.default_rng(8)
     seen = set()
-    for _ in range(300):
+    for k in range(300):
         conn.step()
         ids = list(v.getIDList())
         codes, pos = reader.lane_codes_at(ids)
@@ -276,6 +284,19 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
         assert_array_equal(codes, f_codes)
         assert_array_equal(pos, f_pos)
         seen.update(codes.tolist())
+        # through the vehicle objects: a gather of the rows, before or after the speeds
+        rows.update(conn, rng)
+        if k % 2:
+            read_speeds(objects, rows)
+        some = rng.permutation(len(rows.ids))[:max(1, len(rows.ids) // 3)]
+        sub = [rows.ids[i] for i in some]
+        gathered = rows.handles[some]
+        o_codes, o_pos = objects.lane_codes_at(sub, gathered)
+        assert_array_equal(o_codes, [code_of.get(v.getLaneID(i), -1) for i in sub])
+        assert_array_equal(o_pos, [v.getLanePosition(i) for i in sub])
+        assert (gathered != 0).all()
+        rows.handles[some] = gathered
+        assert_array_equal(objects.positions(sub, gathered), o_pos)
     assert -1 in seen and len(seen) > 10
     with pytest.raises(ValueError, match="int64"):
         _sumo_direct.read_lanes(ids[:2], np.empty(2), np.empty(2))
