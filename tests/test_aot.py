@@ -51,12 +51,24 @@ def test_the_digest_covers_every_physics_module():
 
 
 def test_a_call_of_another_type_is_refused_not_recompiled():
+    """Another dtype, a strided view, another number of dimensions: TypeError, also at a
+    position that held a checked array the call before (only the very same object is not
+    checked again)."""
     ns = aot.load_aot()
     out = np.empty(2, dtype=np.int64)
     idx = np.array([0, 1], dtype=np.int64)
-    assert ns.strays(idx, np.array([0.0, 1.0]), np.array([0.0, 2.0]), 1e-6, out) == 1
-    with pytest.raises(TypeError):
-        ns.strays(idx.astype(np.int32), np.array([0.0, 1.0]), np.array([0.0, 2.0]), 1e-6, out)
+    at, pos = np.array([0.0, 1.0]), np.array([0.0, 2.0])
+    assert ns.strays(idx, at, pos, 1e-6, out) == 1
+    assert ns.strays(idx, at, pos, 1e-6, out) == 1  # the same objects again
+    with pytest.raises(TypeError, match="argument 0 must be a C-contiguous 1-d int64"):
+        ns.strays(idx.astype(np.int32), at, pos, 1e-6, out)
+    with pytest.raises(TypeError, match="argument 1"):
+        ns.strays(idx, np.array([0.0, 9.0, 1.0, 9.0])[::2], pos, 1e-6, out)
+    with pytest.raises(TypeError, match="argument 2"):
+        ns.strays(idx, at, pos.reshape(1, 2), 1e-6, out)
+    with pytest.raises(TypeError, match="argument 4"):
+        ns.strays(idx, at, pos, 1e-6, [0, 0])
+    assert ns.strays(idx, at, pos, 1e-6, out) == 1
 
 
 @pytest.mark.sumo

@@ -307,6 +307,33 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
 
 
 @pytest.mark.sumo
+def test_departure_info_in_one_call_is_libsumos(hilltown):
+    """Every vehicle that departs in 400 s of hilltown: vType, route id
+    and the first and last edge of its route as libsumo's Python getters give them."""
+    from roadload.sim import _sumo_direct
+
+    conn = hilltown
+    reader = adapter.StateReader(conn)
+    v = conn.api.vehicle
+    departed = 0
+    while conn.running():
+        conn.step()
+        ids = list(conn.api.simulation.getDepartedIDList())
+        info = reader.depart_info(ids)
+        assert info.type_ids == [v.getTypeID(i) for i in ids]
+        assert info.route_ids == [v.getRouteID(i) for i in ids]
+        assert info.first_edges == [v.getRoute(i)[0] for i in ids]
+        assert info.last_edges == [v.getRoute(i)[-1] for i in ids]
+        assert_array_equal(info.speeds, [v.getSpeed(i) for i in ids])
+        departed += len(ids)
+    assert departed > 30
+    with pytest.raises(conn.api.TraCIException, match="not known"):
+        _sumo_direct.depart_info(["no-such-car"])
+    with pytest.raises(TypeError):
+        _sumo_direct.depart_info("ab")
+
+
+@pytest.mark.sumo
 def test_sumo_errors_are_raised_as_libsumo_raises_them(hilltown):
     """An unknown id: libsumo.TraCIException with SUMO's message (what the listener's
     "removed between steps" path catches), and the next read works."""

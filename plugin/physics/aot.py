@@ -125,23 +125,29 @@ def _checked(fn, name: str, args):
     """``fn`` (an ahead-of-time loop) behind a check of its array arguments' dtype, number
     of dimensions and C order. numba.pycc's wrappers convert arrays without that check (an
     array of another dtype would be read as the signature's: wrong numbers, or a crash),
-    where numba's dispatcher would compile another version. About 4 µs a call for
-    :func:`step_account`'s 28 arrays (against about 0.3 ms for the call on the Berlin
-    city)."""
+    where numba's dispatcher would compile another version. An argument that is the very
+    array object the same position had at the previous call is not checked again (the
+    tables passed every step; nothing here changes an array's dtype or shape in place):
+    :func:`step_account`'s check then takes about 1 µs instead of 4 µs for its 28
+    arrays (against about 0.1–0.3 ms for the call on the Berlin city)."""
     import numpy as np
 
     spec = _array_args(args)
     nd = np.ndarray
+    seen = [None] * len(spec)  # the array checked last at each position (held: no id reuse)
 
     def call(*a):
-        for i, dtype, ndim in spec:
+        for k, (i, dtype, ndim) in enumerate(spec):
             x = a[i]
+            if x is seen[k]:
+                continue
             if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
                     or x.ndim != ndim or not x.flags.c_contiguous):
                 raise TypeError(f"roadload.physics.{MODULE}.{name}: argument {i} must be a "
                                 f"C-contiguous {ndim}-d {dtype} array, not "
                                 f"{getattr(x, 'dtype', type(x).__name__)!s} "
                                 f"{getattr(x, 'shape', '')}")
+            seen[k] = x
         return fn(*a)
 
     call.__name__ = call.__qualname__ = name

@@ -77,6 +77,9 @@ typedef std::string (*StringGetter)(const std::string&);
 std::vector<DoubleGetter> getters;
 Step sumo_step = nullptr;  // libsumo::Simulation::step(double)
 StringGetter lane_of = nullptr;  // libsumo::Vehicle::getLaneID
+StringGetter type_of = nullptr;  // libsumo::Vehicle::getTypeID
+StringGetter route_id_of = nullptr;  // libsumo::Vehicle::getRouteID
+std::vector<std::string> (*route_of)(const std::string&) = nullptr;  // ...::getRoute
 DoubleGetter lane_pos = nullptr;  // libsumo::Vehicle::getLanePosition
 std::unordered_map<std::string, long long> lane_codes;  // lane id -> code (bind_lanes)
 PyObject* sumo_error = nullptr;  // the exception class for SUMO's errors
@@ -322,12 +325,19 @@ PyObject* bind(PyObject*, PyObject* args) {
     void* step = dlsym(handle, "_ZN7libsumo10Simulation4stepEd");
     void* lane = dlsym(handle, mangled("getLaneID").c_str());
     void* pos = dlsym(handle, mangled("getLanePosition").c_str());
+    void* type = dlsym(handle, mangled("getTypeID").c_str());
+    void* route_id = dlsym(handle, mangled("getRouteID").c_str());
+    void* route = dlsym(handle, mangled("getRoute").c_str());
     dlclose(handle);  // drops our reference only: Python's import keeps the module loaded
-    if (!step || !lane || !pos) {
+    if (!step || !lane || !pos || !type || !route_id || !route) {
         PyErr_Format(PyExc_OSError, "libsumo::Simulation::step(double) or "
-                     "libsumo::Vehicle::getLaneID/getLanePosition not found in %s", path);
+                     "libsumo::Vehicle::getLaneID/getLanePosition/getTypeID/getRouteID/"
+                     "getRoute not found in %s", path);
         return nullptr;
     }
+    type_of = reinterpret_cast<StringGetter>(type);
+    route_id_of = reinterpret_cast<StringGetter>(route_id);
+    route_of = reinterpret_cast<std::vector<std::string> (*)(const std::string&)>(route);
     lane_of = reinterpret_cast<StringGetter>(lane);
     lane_pos = reinterpret_cast<DoubleGetter>(pos);
     getters.swap(found);
@@ -592,6 +602,46 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+// depart_info(ids) -> (type ids, route ids, first edges, last edges): lists of str, of
+// libsumo's getTypeID and getRouteID and of the first and last edge of getRoute ("" for
+// an empty route), without a Python string for every edge of every route.
+PyObject* depart_info(PyObject*, PyObject* args) {
+    PyObject* ids;
+    if (!PyArg_ParseTuple(args, "O", &ids)) return nullptr;
+    if (!type_of || !route_id_of || !route_of) {
+        PyErr_SetString(PyExc_RuntimeError, "not bound");
+        return nullptr;
+    }
+    if (!check_ids(ids)) return nullptr;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    PyObject* lists[4] = {PyList_New(n), PyList_New(n), PyList_New(n), PyList_New(n)};
+    bool ok = lists[0] && lists[1] && lists[2] && lists[3];
+    auto put = [&](int k, Py_ssize_t i, const std::string& value) {
+        PyObject* str = PyUnicode_DecodeUTF8(value.data(), static_cast<Py_ssize_t>(value.size()),
+                                             "surrogateescape");
+        if (!str) return false;
+        PyList_SET_ITEM(lists[k], i, str);
+        return true;
+    };
+    bool put_ok = true;
+    if (ok) {
+        ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) {
+            if (!put_ok) return;
+            const std::vector<std::string> edges = route_of(id);
+            static const std::string none;
+            put_ok = put(0, i, type_of(id)) && put(1, i, route_id_of(id)) &&
+                     put(2, i, edges.empty() ? none : edges.front()) &&
+                     put(3, i, edges.empty() ? none : edges.back());
+        });
+    }
+    if (!ok || !put_ok) {
+        for (PyObject* list : lists) Py_XDECREF(list);
+        if (!PyErr_Occurred()) PyErr_NoMemory();
+        return nullptr;
+    }
+    return Py_BuildValue("(NNNN)", lists[0], lists[1], lists[2], lists[3]);
+}
+
 // step(time) -> None: libsumo::Simulation::step(time) without the GIL.
 PyObject* step(PyObject*, PyObject* args) {
     double time = 0.0;
@@ -639,6 +689,8 @@ PyMethodDef methods[] = {
      "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},
     {"read_lanes", read_lanes, METH_VARARGS,
      "read_lanes(ids, codes, pos): each vehicle's lane code (-1: unknown) and position"},
+    {"depart_info", depart_info, METH_VARARGS,
+     "depart_info(ids) -> (type ids, route ids, first edges, last edges)"},
     {"step", step, METH_VARARGS,
      "step(time=0.0): libsumo::Simulation::step(time) with the GIL released"},
     {nullptr, nullptr, 0, nullptr}};

@@ -579,16 +579,21 @@ class StateReader:
         return StepEvents(dep(), arr(), t_start(), t_end())
 
     def depart_info(self, ids) -> DepartInfo:
-        type_id, route_id, route = self._info
-        types = list(map(type_id, ids))
-        routes = list(map(route_id, ids))
-        edges = list(map(route, ids))
+        mod = direct(self.conn)
+        if mod is not None:  # one call, no Python string for every edge of the routes
+            types, routes, first, last = mod.depart_info(ids)
+        else:
+            type_id, route_id, route = self._info
+            types = list(map(type_id, ids))
+            routes = list(map(route_id, ids))
+            edges = list(map(route, ids))
+            first = [e[0] if e else "" for e in edges]
+            last = [e[-1] if e else "" for e in edges]
         if self.mode == "subscriptions":
             v = self.conn.api.vehicle
             for i in ids:
                 v.subscribe(i, self._vars)
-        return DepartInfo(types, routes, [e[0] if e else "" for e in edges],
-                          [e[-1] if e else "" for e in edges], self.speeds(ids))
+        return DepartInfo(types, routes, first, last, self.speeds(ids))
 
     def speeds(self, ids) -> np.ndarray:
         """Current speed of ``ids``. [m/s]"""
