@@ -130,24 +130,32 @@ def _checked(fn, name: str, args):
     tables passed every step; nothing here changes an array's dtype or shape in place):
     :func:`step_account`'s check then takes about 1 µs instead of 4 µs for its 28
     arrays (against about 0.1–0.3 ms for the call on the Berlin city)."""
+    from operator import itemgetter
+
     import numpy as np
 
     spec = _array_args(args)
     nd = np.ndarray
+    arrays = itemgetter(*(i for i, _, _ in spec)) if len(spec) > 1 else (
+        lambda a, i=spec[0][0] if spec else 0: (a[i],) if spec else ())
     seen = [None] * len(spec)  # the array checked last at each position (held: no id reuse)
 
+    def check(k, x):
+        i, dtype, ndim = spec[k]
+        if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
+                or x.ndim != ndim or not x.flags.c_contiguous):
+            raise TypeError(f"roadload.physics.{MODULE}.{name}: argument {i} must be a "
+                            f"C-contiguous {ndim}-d {dtype} array, not "
+                            f"{getattr(x, 'dtype', type(x).__name__)!s} "
+                            f"{getattr(x, 'shape', '')}")
+        seen[k] = x
+
     def call(*a):
-        for k, (i, dtype, ndim) in enumerate(spec):
-            x = a[i]
-            if x is seen[k]:
-                continue
-            if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
-                    or x.ndim != ndim or not x.flags.c_contiguous):
-                raise TypeError(f"roadload.physics.{MODULE}.{name}: argument {i} must be a "
-                                f"C-contiguous {ndim}-d {dtype} array, not "
-                                f"{getattr(x, 'dtype', type(x).__name__)!s} "
-                                f"{getattr(x, 'shape', '')}")
-            seen[k] = x
+        k = 0
+        for x, last in zip(arrays(a), seen):
+            if x is not last:
+                check(k, x)
+            k += 1
         return fn(*a)
 
     call.__name__ = call.__qualname__ = name
