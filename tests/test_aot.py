@@ -51,15 +51,13 @@ def test_the_digest_covers_every_physics_module():
 
 
 def test_a_call_of_another_type_is_refused_not_recompiled():
-    """Another dtype, a strided view, another number of dimensions: TypeError, also at a
-    position that held a checked array the call before (only the very same object is not
-    checked again)."""
+    """Another dtype, a strided view, another number of dimensions, a list: TypeError (the
+    first calls of a loop are all checked)."""
     ns = aot.load_aot()
     out = np.empty(2, dtype=np.int64)
     idx = np.array([0, 1], dtype=np.int64)
     at, pos = np.array([0.0, 1.0]), np.array([0.0, 2.0])
     assert ns.strays(idx, at, pos, 1e-6, out) == 1
-    assert ns.strays(idx, at, pos, 1e-6, out) == 1  # the same objects again
     with pytest.raises(TypeError, match="argument 0 must be a C-contiguous 1-d int64"):
         ns.strays(idx.astype(np.int32), at, pos, 1e-6, out)
     with pytest.raises(TypeError, match="argument 1"):
@@ -69,6 +67,23 @@ def test_a_call_of_another_type_is_refused_not_recompiled():
     with pytest.raises(TypeError, match="argument 4"):
         ns.strays(idx, at, pos, 1e-6, [0, 0])
     assert ns.strays(idx, at, pos, 1e-6, out) == 1
+
+
+def test_a_wrong_array_after_many_calls_fails_within_check_every_calls():
+    """After its first CHECK_EVERY calls a loop checks one call in CHECK_EVERY: a caller
+    that starts passing a wrong array (here int64 where float64 belongs: the same size, so
+    the unchecked calls read wrong numbers, no crash) gets a TypeError within
+    CHECK_EVERY calls."""
+    ns = aot.load_aot()
+    out = np.empty(2, dtype=np.int64)
+    idx = np.array([0, 1], dtype=np.int64)
+    at, pos = np.array([0.0, 1.0]), np.array([0.0, 2.0])
+    for _ in range(3 * aot.CHECK_EVERY + 5):
+        assert ns.strays(idx, at, pos, 1e-6, out) == 1
+    wrong = np.array([0, 1], dtype=np.int64)
+    with pytest.raises(TypeError, match="argument 1"):
+        for _ in range(aot.CHECK_EVERY):
+            ns.strays(idx, wrong, pos, 1e-6, out)
 
 
 @pytest.mark.sumo

@@ -121,41 +121,41 @@ def _array_args(args) -> list[tuple[int, object, int]]:
     return out
 
 
+#: :func:`_checked` checks the first calls of a loop and then one call in this many.
+CHECK_EVERY = 64
+
+
 def _checked(fn, name: str, args):
     """``fn`` (an ahead-of-time loop) behind a check of its array arguments' dtype, number
     of dimensions and C order. numba.pycc's wrappers convert arrays without that check (an
     array of another dtype would be read as the signature's: wrong numbers, or a crash),
-    where numba's dispatcher would compile another version. An argument that is the very
-    array object the same position had at the previous call is not checked again (the
-    tables passed every step; nothing here changes an array's dtype or shape in place):
-    :func:`step_account`'s check then takes about 1 µs instead of 4 µs for its 28
-    arrays (against about 0.1–0.3 ms for the call on the Berlin city)."""
-    from operator import itemgetter
+    where numba's dispatcher would compile another version.
 
+    The check costs about 0.3 µs an array on this machine (4–11 µs a call of
+    :func:`step_account`; 0.5 % of SUMO's step on the Berlin city for the listener's six
+    loops a step), so it runs on the first :data:`CHECK_EVERY` calls of each loop and
+    then on every :data:`CHECK_EVERY`-th: the package's callers build their arrays with
+    fixed dtypes (the FCD's columns are made float64 on reading), so a wrong array is a
+    bug of the caller's code path, which then fails with a TypeError within
+    :data:`CHECK_EVERY` calls instead of running on with wrong numbers."""
     import numpy as np
 
     spec = _array_args(args)
     nd = np.ndarray
-    arrays = itemgetter(*(i for i, _, _ in spec)) if len(spec) > 1 else (
-        lambda a, i=spec[0][0] if spec else 0: (a[i],) if spec else ())
-    seen = [None] * len(spec)  # the array checked last at each position (held: no id reuse)
-
-    def check(k, x):
-        i, dtype, ndim = spec[k]
-        if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
-                or x.ndim != ndim or not x.flags.c_contiguous):
-            raise TypeError(f"roadload.physics.{MODULE}.{name}: argument {i} must be a "
-                            f"C-contiguous {ndim}-d {dtype} array, not "
-                            f"{getattr(x, 'dtype', type(x).__name__)!s} "
-                            f"{getattr(x, 'shape', '')}")
-        seen[k] = x
+    calls = 0
 
     def call(*a):
-        k = 0
-        for x, last in zip(arrays(a), seen):
-            if x is not last:
-                check(k, x)
-            k += 1
+        nonlocal calls
+        calls += 1
+        if calls <= CHECK_EVERY or calls % CHECK_EVERY == 0:
+            for i, dtype, ndim in spec:
+                x = a[i]
+                if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
+                        or x.ndim != ndim or not x.flags.c_contiguous):
+                    raise TypeError(f"roadload.physics.{MODULE}.{name}: argument {i} must be "
+                                    f"a C-contiguous {ndim}-d {dtype} array, not "
+                                    f"{getattr(x, 'dtype', type(x).__name__)!s} "
+                                    f"{getattr(x, 'shape', '')}")
         return fn(*a)
 
     call.__name__ = call.__qualname__ = name
