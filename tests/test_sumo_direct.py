@@ -308,14 +308,15 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
 
 @pytest.mark.sumo
 def test_departure_info_in_one_call_is_libsumos(hilltown):
-    """Every vehicle that departs in 400 s of hilltown: vType, route id
-    and the first and last edge of its route as libsumo's Python getters give them."""
+    """Every vehicle that departs in 400 s of hilltown: vType, route id and the first and
+    last edge of its route as libsumo's Python getters give them; the step's id lists
+    (departed, arrived, teleports) in one call as libsumo's."""
     from roadload.sim import _sumo_direct
 
     conn = hilltown
     reader = adapter.StateReader(conn)
     v = conn.api.vehicle
-    departed = 0
+    departed = arrived = 0
     while conn.running():
         conn.step()
         ids = list(conn.api.simulation.getDepartedIDList())
@@ -326,7 +327,13 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
         assert info.last_edges == [v.getRoute(i)[-1] for i in ids]
         assert_array_equal(info.speeds, [v.getSpeed(i) for i in ids])
         departed += len(ids)
-    assert departed > 30
+        ev = reader.events()
+        assert ev.departed == ids
+        assert ev.arrived == list(conn.api.simulation.getArrivedIDList())
+        assert ev.teleport_start == list(conn.api.simulation.getStartingTeleportIDList())
+        assert ev.teleport_end == list(conn.api.simulation.getEndingTeleportIDList())
+        arrived += len(ev.arrived)
+    assert departed > 30 and arrived > 10
     with pytest.raises(conn.api.TraCIException, match="not known"):
         _sumo_direct.depart_info(["no-such-car"])
     with pytest.raises(TypeError):

@@ -80,6 +80,9 @@ StringGetter lane_of = nullptr;  // libsumo::Vehicle::getLaneID
 StringGetter type_of = nullptr;  // libsumo::Vehicle::getTypeID
 StringGetter route_id_of = nullptr;  // libsumo::Vehicle::getRouteID
 std::vector<std::string> (*route_of)(const std::string&) = nullptr;  // ...::getRoute
+// libsumo::Simulation::getDepartedIDList, getArrivedIDList, getStartingTeleportIDList,
+// getEndingTeleportIDList
+std::vector<std::string> (*event_lists[4])() = {nullptr, nullptr, nullptr, nullptr};
 DoubleGetter lane_pos = nullptr;  // libsumo::Vehicle::getLanePosition
 std::unordered_map<std::string, long long> lane_codes;  // lane id -> code (bind_lanes)
 PyObject* sumo_error = nullptr;  // the exception class for SUMO's errors
@@ -335,6 +338,22 @@ PyObject* bind(PyObject*, PyObject* args) {
                      "getRoute not found in %s", path);
         return nullptr;
     }
+    const char* event_names[4] = {"_ZN7libsumo10Simulation17getDepartedIDListB5cxx11Ev",
+                                  "_ZN7libsumo10Simulation16getArrivedIDListB5cxx11Ev",
+                                  "_ZN7libsumo10Simulation25getStartingTeleportIDListB5cxx11Ev",
+                                  "_ZN7libsumo10Simulation23getEndingTeleportIDListB5cxx11Ev"};
+    void* events_found[4];
+    handle = dlopen(path, RTLD_NOW | RTLD_NOLOAD);
+    for (int k = 0; k < 4; ++k) events_found[k] = handle ? dlsym(handle, event_names[k]) : nullptr;
+    if (handle) dlclose(handle);
+    for (int k = 0; k < 4; ++k) {
+        if (!events_found[k]) {
+            PyErr_Format(PyExc_OSError, "%s not found in %s", event_names[k], path);
+            return nullptr;
+        }
+    }
+    for (int k = 0; k < 4; ++k)
+        event_lists[k] = reinterpret_cast<std::vector<std::string> (*)()>(events_found[k]);
     type_of = reinterpret_cast<StringGetter>(type);
     route_id_of = reinterpret_cast<StringGetter>(route_id);
     route_of = reinterpret_cast<std::vector<std::string> (*)(const std::string&)>(route);
@@ -602,6 +621,12 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+// A new Python str of SUMO's (UTF-8) string.
+PyObject* py_str(const std::string& value) {
+    return PyUnicode_DecodeUTF8(value.data(), static_cast<Py_ssize_t>(value.size()),
+                                "surrogateescape");
+}
+
 // depart_info(ids) -> (type ids, route ids, first edges, last edges): lists of str, of
 // libsumo's getTypeID and getRouteID and of the first and last edge of getRoute ("" for
 // an empty route), without a Python string for every edge of every route.
@@ -617,8 +642,7 @@ PyObject* depart_info(PyObject*, PyObject* args) {
     PyObject* lists[4] = {PyList_New(n), PyList_New(n), PyList_New(n), PyList_New(n)};
     bool ok = lists[0] && lists[1] && lists[2] && lists[3];
     auto put = [&](int k, Py_ssize_t i, const std::string& value) {
-        PyObject* str = PyUnicode_DecodeUTF8(value.data(), static_cast<Py_ssize_t>(value.size()),
-                                             "surrogateescape");
+        PyObject* str = py_str(value);
         if (!str) return false;
         PyList_SET_ITEM(lists[k], i, str);
         return true;
@@ -637,6 +661,44 @@ PyObject* depart_info(PyObject*, PyObject* args) {
     if (!ok || !put_ok) {
         for (PyObject* list : lists) Py_XDECREF(list);
         if (!PyErr_Occurred()) PyErr_NoMemory();
+        return nullptr;
+    }
+    return Py_BuildValue("(NNNN)", lists[0], lists[1], lists[2], lists[3]);
+}
+
+// A new Python list of the strings (NULL with a Python error).
+PyObject* str_list(const std::vector<std::string>& values) {
+    PyObject* list = PyList_New(static_cast<Py_ssize_t>(values.size()));
+    if (!list) return nullptr;
+    for (size_t i = 0; i < values.size(); ++i) {
+        PyObject* str = py_str(values[i]);
+        if (!str) {
+            Py_DECREF(list);
+            return nullptr;
+        }
+        PyList_SET_ITEM(list, static_cast<Py_ssize_t>(i), str);
+    }
+    return list;
+}
+
+// events() -> (departed, arrived, starting teleport, ending teleport): libsumo's id lists
+// of the last step, as lists of str, in one call.
+PyObject* events(PyObject*, PyObject*) {
+    if (!event_lists[0]) {
+        PyErr_SetString(PyExc_RuntimeError, "not bound");
+        return nullptr;
+    }
+    PyObject* lists[4] = {nullptr, nullptr, nullptr, nullptr};
+    try {
+        for (int k = 0; k < 4; ++k) {
+            lists[k] = str_list(event_lists[k]());
+            if (!lists[k]) break;
+        }
+    } catch (const std::exception& e) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
+    }
+    if (!lists[0] || !lists[1] || !lists[2] || !lists[3]) {
+        for (PyObject* list : lists) Py_XDECREF(list);
         return nullptr;
     }
     return Py_BuildValue("(NNNN)", lists[0], lists[1], lists[2], lists[3]);
@@ -691,6 +753,8 @@ PyMethodDef methods[] = {
      "read_lanes(ids, codes, pos): each vehicle's lane code (-1: unknown) and position"},
     {"depart_info", depart_info, METH_VARARGS,
      "depart_info(ids) -> (type ids, route ids, first edges, last edges)"},
+    {"events", events, METH_NOARGS,
+     "events() -> (departed, arrived, starting teleport, ending teleport) id lists"},
     {"step", step, METH_VARARGS,
      "step(time=0.0): libsumo::Simulation::step(time) with the GIL released"},
     {nullptr, nullptr, 0, nullptr}};

@@ -575,6 +575,9 @@ class StateReader:
         self._token = next(_READER_TOKENS)
 
     def events(self) -> StepEvents:
+        mod = direct(self.conn)
+        if mod is not None:
+            return StepEvents(*mod.events())
         dep, arr, t_start, t_end = self._events
         return StepEvents(dep(), arr(), t_start(), t_end())
 
