@@ -114,6 +114,20 @@ def test_teleport_rows_are_found_by_the_jump(scenario):
     assert first.sum() == df["vehicle_id"].nunique()
 
 
+def test_row_flags_do_not_depend_on_the_row_order(scenario):
+    """The flags of rows in time order (a stable sort by vehicle) are those of the same
+    rows shuffled (lexsort by vehicle and time), row for row."""
+    d, cfg = scenario
+    df = read_fcd(d / "run-fcd.xml")
+    flags = row_flags(df, 1.0)
+    perm = np.random.default_rng(0).permutation(len(df))
+    shuffled = df.iloc[perm].reset_index(drop=True)
+    assert not (np.diff(shuffled["time_s"].to_numpy()) >= 0).all()
+    for ordered, mixed in zip(flags, row_flags(shuffled, 1.0)):
+        np.testing.assert_array_equal(ordered[perm], mixed)
+    assert flags[1].any() and flags[0].sum() == df["vehicle_id"].nunique()
+
+
 def test_fcd_without_acceleration_is_refused(scenario, tmp_path):
     d, cfg = scenario
     fcd = tmp_path / "noacc.xml"

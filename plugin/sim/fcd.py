@@ -63,6 +63,7 @@ VARIABLE_MAP = {
 }
 REQUIRED = ("time_s", "vehicle_id", "vtype", "speed_mps", "accel_mps2", "lane_id", "pos_m")
 _NUMERIC = ("time_s", "speed_mps", "accel_mps2", "pos_m", "angle_deg", "slope_deg", "x_m", "y_m")
+_TEXT = ("vehicle_id", "vtype", "lane_id")
 _XML_ATTRS = ("id", "type", "speed", "acceleration", "lane", "pos", "angle", "slope", "x", "y")
 
 #: A step whose straight-line displacement exceeds (max speed)·Δt·1.05 + this is a
@@ -97,6 +98,19 @@ def _read_xml(path: Path) -> pd.DataFrame:
     return df
 
 
+def _categorical_text(col: pd.Series, missing_as: str) -> pd.Series:
+    """A text column as a categorical of str, a missing value as ``missing_as``."""
+    if not isinstance(col.dtype, pd.CategoricalDtype):
+        if missing_as == "":
+            col = col.fillna("")
+        return col.astype(str).astype("category")
+    if col.isna().any():
+        if missing_as not in col.cat.categories:
+            col = col.cat.add_categories([missing_as])
+        col = col.fillna(missing_as)
+    return col
+
+
 def read_fcd(path) -> pd.DataFrame:
     """Read SUMO FCD (XML, Parquet or CSV) into the standard columns.
 
@@ -104,7 +118,8 @@ def read_fcd(path) -> pd.DataFrame:
     -------
     pandas.DataFrame
         :data:`REQUIRED` plus whatever of ``angle_deg``, ``slope_deg``, ``x_m``,
-        ``y_m`` the file has, sorted by time (stable). Units SI, angles in degrees.
+        ``y_m`` the file has, sorted by time (stable). Units SI, angles in degrees; the
+        text columns (``vehicle_id``, ``vtype``, ``lane_id``) categoricals of str.
 
     Raises
     ------
@@ -118,11 +133,17 @@ def read_fcd(path) -> pd.DataFrame:
     name = path.name.lower()
     try:
         if name.endswith(".parquet"):
+            import pyarrow as pa
             import pyarrow.parquet as pq
 
-            # only the columns the model reads (SUMO also writes z, edge, ...)
-            names = pq.read_schema(path).names
-            raw = pd.read_parquet(path, columns=[c for c in names if c in VARIABLE_MAP])
+            # only the columns the model reads (SUMO also writes z, edge, ...); the text
+            # columns as dictionaries (pandas categoricals: no Python string a row)
+            schema = pq.read_schema(path)
+            columns = [c for c in schema.names if c in VARIABLE_MAP]
+            text = [c for c in columns if VARIABLE_MAP[c] in _TEXT
+                    and (pa.types.is_string(schema.field(c).type)
+                         or pa.types.is_large_string(schema.field(c).type))]
+            raw = pq.read_table(path, columns=columns, read_dictionary=text).to_pandas()
         elif name.endswith((".csv", ".csv.gz")):
             raw = pd.read_csv(path, sep=None, engine="python")
         else:
@@ -152,9 +173,8 @@ def read_fcd(path) -> pd.DataFrame:
     for c in ("time_s", "speed_mps", "accel_mps2", "pos_m"):
         if df[c].isna().any():
             raise UserError(f"the FCD has a row without a number for '{c}'", where=str(path))
-    df["vehicle_id"] = df["vehicle_id"].astype(str)
-    df["vtype"] = df["vtype"].astype(str)
-    df["lane_id"] = df["lane_id"].fillna("").astype(str)
+    for c, missing_as in (("vehicle_id", "nan"), ("vtype", "nan"), ("lane_id", "")):
+        df[c] = _categorical_text(df[c], missing_as)
     times = df["time_s"].to_numpy()
     if not (times[1:] >= times[:-1]).all():  # SUMO writes its FCD in time order
         df = df.sort_values("time_s", kind="stable")
@@ -201,7 +221,10 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None):
     if code is None:
         code, _ = pd.factorize(df["vehicle_id"], sort=False)
     t = df["time_s"].to_numpy()
-    order = np.lexsort((t, code))             # by vehicle, then time
+    if n and (t[1:] >= t[:-1]).all():  # in time order (read_fcd): a stable sort by vehicle
+        order = np.argsort(code, kind="stable")  # is lexsort's order, in a tenth of the time
+    else:
+        order = np.lexsort((t, code))  # by vehicle, then time
     c_o, t_o = code[order], t[order]
     first_o = np.r_[True, c_o[1:] != c_o[:-1]] if n else np.zeros(0, bool)
     prev_t = np.r_[np.nan, t_o[:-1]] if n else np.zeros(0)
