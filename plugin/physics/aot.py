@@ -87,6 +87,8 @@ SIGNATURES = {
     "check_rereads": ("boolean", [_I1, _I1, _F1, _F1, _I1, _F1, _I1, _F1, "float64",
                                   "float64"]),
     "elevations": ("void", [_I1, _F1, _F2, _F2, _F1]),
+    "fcd_row_flags": ("void", [_I1, _F1, _F1, _F1, _F1, _F1, "boolean", "float64", "float64",
+                               "int64", _B1, _B1]),
 }
 
 

@@ -532,3 +532,28 @@ def check_rereads(idx, code, pos, lane_end, read_code, read_pos, code_edge, end_
         pos[i] = read_pos[k]
         lane_end[i] = end_by_code[rc] if rc >= 0 else end_by_code[last]
     return True
+
+
+@_jit
+def fcd_row_flags(code, t, x, y, v, a, have_xy, dt, slack, n_codes, first, tele):
+    """Per row of time-ordered FCD: the first row of its vehicle, and a teleport (a gap in
+    its rows, or, with ``have_xy``, a jump farther than its speed allows) — what
+    :func:`roadload.sim.fcd.row_flags` computes with arrays, in one pass: each row
+    against its vehicle's previous row (``code``: the vehicles' codes 0 .. ``n_codes``
+    − 1). Times [s], x/y [m], speed [m/s], acceleration [m/s²], ``slack`` [m]."""
+    last = np.full(n_codes, -1, dtype=np.int64)
+    for i in range(code.shape[0]):
+        c = code[i]
+        j = last[c]
+        last[c] = i
+        if j < 0:
+            first[i] = True
+            tele[i] = False
+            continue
+        first[i] = False
+        gap = t[i] - t[j] > 1.5 * dt
+        jump = False
+        if have_xy and not gap:  # (speeds and accelerations are numbers: read_fcd)
+            vmax = max(v[i], v[i] - a[i] * dt)
+            jump = np.hypot(x[i] - x[j], y[i] - y[j]) > vmax * dt * 1.05 + slack
+        tele[i] = gap or jump

@@ -208,10 +208,14 @@ class FcdResult:
     teleports: int
 
 
-def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None):
+def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None, kernels=None):
     """Per row: first row of its vehicle, teleport (gap or jump), counted.
 
     ``code``: the rows' vehicle codes (``pd.factorize(df["vehicle_id"])``) when known.
+    ``kernels``: the compiled loops (:func:`roadload.physics.aot.load`), for rows in time
+    order (what :func:`read_fcd` returns): one pass of
+    :func:`roadload.physics.kernel.fcd_row_flags` instead of the array operations on the
+    rows sorted by vehicle, with the same flags.
 
     Returns
     -------
@@ -221,8 +225,20 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None):
     if code is None:
         code, _ = pd.factorize(df["vehicle_id"], sort=False)
     t = df["time_s"].to_numpy()
-    if n and (t[1:] >= t[:-1]).all():  # in time order (read_fcd): a stable sort by vehicle
-        order = np.argsort(code, kind="stable")  # is lexsort's order, in a tenth of the time
+    in_time_order = bool(n) and bool((t[1:] >= t[:-1]).all())
+    have_xy = "x_m" in df.columns and "y_m" in df.columns
+    if kernels is not None and in_time_order:
+        first, tele = np.empty(n, bool), np.empty(n, bool)
+        none = np.zeros(0)
+        x, y = ((df["x_m"].to_numpy(dtype=float), df["y_m"].to_numpy(dtype=float)) if have_xy
+                else (none, none))
+        kernels.fcd_row_flags(
+            np.ascontiguousarray(code, dtype=np.int64), np.ascontiguousarray(t, dtype=float),
+            x, y, df["speed_mps"].to_numpy(dtype=float), df["accel_mps2"].to_numpy(dtype=float),
+            have_xy, float(dt_s), JUMP_SLACK_M, int(code.max()) + 1, first, tele)
+        return first, tele, ~first & ~tele
+    if in_time_order:  # a stable sort by vehicle is lexsort's order, in a tenth of the time
+        order = np.argsort(code, kind="stable")
     else:
         order = np.lexsort((t, code))  # by vehicle, then time
     c_o, t_o = code[order], t[order]
@@ -230,7 +246,7 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None):
     prev_t = np.r_[np.nan, t_o[:-1]] if n else np.zeros(0)
     gap_o = ~first_o & (t_o - prev_t > 1.5 * dt_s)
     jump_o = np.zeros(n, dtype=bool)
-    if "x_m" in df.columns and "y_m" in df.columns and n:
+    if have_xy and n:
         x, y = df["x_m"].to_numpy()[order], df["y_m"].to_numpy()[order]
         v = df["speed_mps"].to_numpy()[order]
         a = df["accel_mps2"].to_numpy()[order]
@@ -290,7 +306,7 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
         return FcdResult(book, "complete", 0.0, dt, 0, 0)
     compiled = compiled and book.load_compiled()
     code, uniq = pd.factorize(df["vehicle_id"], sort=False)
-    first, tele, counted = row_flags(df, dt, code)
+    first, tele, counted = row_flags(df, dt, code, book._kernels if compiled else None)
     ids = np.asarray(uniq, dtype=object)
     # lanes and vTypes as a code per row and their few distinct values: no Python
     # object and no dictionary lookup per row
