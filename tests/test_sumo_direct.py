@@ -201,6 +201,43 @@ def test_kept_objects_do_not_survive_a_loaded_state(hilltown, tmp_path):
 
 
 @pytest.mark.sumo
+def test_kept_objects_do_not_survive_a_state_loaded_from_later(tmp_path):
+    """A state of a later time loaded (SUMO's time jumps ahead; every vehicle replaced,
+    without a word to the state listeners): the handles kept before are not used (they
+    would read freed objects: without the time rule this test crashed)."""
+    files = read_sumocfg(HILLTOWN)
+    args = sumo_arguments(files, RunOptions(config=HILLTOWN, end_s=400.0))
+    state = tmp_path / "later.xml"
+    conn = adapter.start(args)
+    try:
+        for _ in range(150):
+            conn.step()
+        conn.api.simulation.saveState(str(state))
+    finally:
+        conn.close()
+    conn = adapter.start(args)
+    try:
+        reader = object_reader(conn)
+        rows, rng = Rows(), np.random.default_rng(9)
+        for _ in range(100):
+            conn.step()
+            rows.update(conn, rng)
+            read_speeds(reader, rows)
+        t = conn.time_s()
+        conn.api.simulation.loadState(str(state))
+        present = set(conn.api.vehicle.getIDList())
+        keep = [k for k, v in enumerate(rows.ids) if v in present]
+        assert keep and conn.time_s() == t + 50 * conn.step_length_s()
+        rows.ids = [rows.ids[k] for k in keep]
+        rows.handles = rows.handles[keep]
+        assert (rows.handles != 0).all()  # the old simulation's vehicles' handles
+        assert_array_equal(read_speeds(reader, rows),
+                           [conn.api.vehicle.getSpeed(v) for v in rows.ids])
+    finally:
+        conn.close()
+
+
+@pytest.mark.sumo
 def test_kept_objects_do_not_survive_their_simulation():
     """A reader's handles of a closed simulation, read in the next one (the same ids, the
     reader's epoch and number carried over): looked up again, so the values are the new

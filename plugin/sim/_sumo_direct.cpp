@@ -39,8 +39,10 @@
 // any state change names (built, departed, teleported, arrived, rerouted, ...) is looked
 // up by id again at the next read, which raises SUMO's error for a deleted vehicle as
 // libsumo's getters do. All kept addresses are dropped (epoch) when the simulation is
-// another MSNet, when SUMO's time went back (a loaded state), and when another reader
-// (token) read in between, since the first read after a state change consumes it.
+// another MSNet, when SUMO's time moved by other than one step since the last read (a
+// loaded state, which frees every vehicle without telling the listeners; or steps
+// without a read), and when another reader (token) read in between, since the first
+// read after a state change consumes it.
 //
 // read_lanes_at(ids, handles, codes, pos, epoch, token) reads the lane code and lane
 // position of some of those rows (a gather of the handles; the listener's re-reads) the
@@ -61,6 +63,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <string>
@@ -103,6 +106,7 @@ struct VehicleObjects {
     const void* (*lane)(const void*);  // MSVehicle::getLane() const -> MSLane*
     double (*lane_pos)(const void*);  // MSVehicle::getPositionOnLane() const
     void* (*lane_named)(const std::string&);  // MSLane::dictionary(id) -> MSLane* or nullptr
+    double (*step_length)();  // libsumo::Simulation::getDeltaT()
 };
 VehicleObjects objects{};
 bool have_objects = false;
@@ -244,6 +248,7 @@ std::string bind_objects(const char* path) {
         "_ZNK9MSVehicle7getLaneEv",
         "_ZNK9MSVehicle17getPositionOnLaneEv",
         "_ZN6MSLane10dictionaryERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE",
+        "_ZN7libsumo10Simulation9getDeltaTEv",
     };
     const int n = sizeof(names) / sizeof(names[0]);
     void* sym[n];
@@ -272,6 +277,7 @@ std::string bind_objects(const char* path) {
     objects.lane = reinterpret_cast<const void* (*)(const void*)>(sym[14]);
     objects.lane_pos = reinterpret_cast<double (*)(const void*)>(sym[15]);
     objects.lane_named = reinterpret_cast<void* (*)(const std::string&)>(sym[16]);
+    objects.step_length = reinterpret_cast<double (*)()>(sym[17]);
     if (!listener) listener = new TouchListener();
     try {
         listen(objects.net());
@@ -405,8 +411,12 @@ bool validity(long long their_epoch, long long token, bool consume, Validity& v)
     try {
         void* net = objects.net();
         if (net != listened_net) listen(net);  // another simulation
+        // SUMO's time moved other than by one step (or not at all) since the last read:
+        // a state loaded (simulation.loadState frees every vehicle without telling the
+        // listeners), or steps without a read; either way the handles are not trusted
         double now = objects.time();
-        if (now < last_time) ++epoch;  // a state loaded: vehicles may have been replaced
+        double moved = now - last_time;
+        if (moved != 0.0 && std::abs(moved - objects.step_length()) > 1e-9) ++epoch;
         last_time = now;
         if (token != last_token) ++epoch;  // another reader consumed the state changes
         last_token = token;
