@@ -97,6 +97,17 @@ def read_speeds(reader, rows):
     return reader.read(rows.ids, pos=False, lanes=False, handles=rows.handles).speed_mps
 
 
+def read_along(conn, reader, steps, seed):
+    """``steps`` steps, the speeds read after each as the listener reads them: (the rows,
+    their random generator)."""
+    rows, rng = Rows(), np.random.default_rng(seed)
+    for _ in range(steps):
+        conn.step()
+        rows.update(conn, rng)
+        read_speeds(reader, rows)
+    return rows, rng
+
+
 @pytest.mark.sumo
 def test_speeds_from_vehicle_objects_are_libsumos_getspeed(hilltown):
     """Every vehicle, every step of 400 s of hilltown, its rows moving as in the listener:
@@ -130,11 +141,7 @@ def test_a_removed_vehicle_is_not_read_from_its_freed_object(hilltown):
     itself."""
     conn = hilltown
     reader = object_reader(conn)
-    rows, rng = Rows(), np.random.default_rng(1)
-    for _ in range(80):
-        conn.step()
-        rows.update(conn, rng)
-        read_speeds(reader, rows)
+    rows, rng = read_along(conn, reader, 80, seed=1)
     gone = rows.ids[len(rows.ids) // 2]
     conn.api.route.add("newcomer.r", conn.api.vehicle.getRoute(gone))
     vtype = conn.api.vehicle.getTypeID(gone)
@@ -161,11 +168,7 @@ def test_another_reader_in_between_drops_the_kept_objects(hilltown):
     vehicle (every handle looked up again when another reader read in between)."""
     conn = hilltown
     first, second = object_reader(conn), object_reader(conn)
-    rows, rng = Rows(), np.random.default_rng(2)
-    for _ in range(60):
-        conn.step()
-        rows.update(conn, rng)
-        read_speeds(first, rows)
+    rows, _ = read_along(conn, first, 60, seed=2)
     gone = rows.ids[0]
     conn.api.vehicle.remove(gone)
     others = Rows()
@@ -218,11 +221,7 @@ def test_kept_objects_do_not_survive_a_state_loaded_from_later(tmp_path):
     conn = adapter.start(args)
     try:
         reader = object_reader(conn)
-        rows, rng = Rows(), np.random.default_rng(9)
-        for _ in range(100):
-            conn.step()
-            rows.update(conn, rng)
-            read_speeds(reader, rows)
+        rows, _ = read_along(conn, reader, 100, seed=9)
         t = conn.time_s()
         conn.api.simulation.loadState(str(state))
         present = set(conn.api.vehicle.getIDList())
