@@ -419,7 +419,8 @@ catalog.conn = conn
 lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
 mark("listener start (loads the compiled loops)")
 T["compiled loops"] = lis._kernels.source if lis.fused else "numpy"
-T["libsumo's C++ functions (reads, step)"] = "direct" if adapter.direct(conn) else "swig"
+T["libsumo's C++ functions (reads, step)"] = (
+    ("objects" if conn._objects else "direct") if adapter.direct(conn) else "swig")
 conn.step(); mark("SUMO step 1 [SUMO]")
 lis.step(); mark("listener step 1")
 n_sumo = n_lis = 0.0
