@@ -162,6 +162,27 @@ def test_a_removed_vehicle_is_not_read_from_its_freed_object(hilltown):
 
 
 @pytest.mark.sumo
+def test_a_read_that_raised_keeps_what_sumo_said_for_the_next(hilltown):
+    """Two vehicles removed; the read raises for the first in row order. A caller that
+    drops only that one and reads again gets SUMO's error for the second (the state
+    changes the failed read had taken are kept for the next read)."""
+    conn = hilltown
+    reader = object_reader(conn)
+    rows, _ = read_along(conn, reader, 80, seed=3)
+    assert len(rows.ids) > 4
+    a, b = rows.ids[1], rows.ids[-2]
+    conn.api.vehicle.remove(a)
+    conn.api.vehicle.remove(b)
+    with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{a}' is not known"):
+        read_speeds(reader, rows)
+    keep = [k for k, v in enumerate(rows.ids) if v != a]
+    rows.ids = [rows.ids[k] for k in keep]
+    rows.handles = rows.handles[keep]
+    with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{b}' is not known"):
+        read_speeds(reader, rows)
+
+
+@pytest.mark.sumo
 def test_another_reader_in_between_drops_the_kept_objects(hilltown):
     """Two readers of one simulation: the second one's read consumes SUMO's news of a
     removal, yet the first one's next read still raises SUMO's error for the removed

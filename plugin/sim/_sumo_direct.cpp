@@ -492,13 +492,18 @@ PyObject* read_speeds(PyObject*, PyObject* args) {
     }
     double* out = static_cast<double*>(out_buf.buf);
     Validity v;
-    bool ok = validity(their_epoch, token, true, v) &&
+    bool valid = validity(their_epoch, token, true, v);
+    bool ok = valid &&
               for_each_vehicle(
                   ids, n, static_cast<long long*>(handles_buf.buf), v,
                   [&](Py_ssize_t i, const void* veh) {
                       out[i] = objects.visible(veh) ? objects.speed_of(veh) : INVALID_DOUBLE_VALUE;
                   },
                   [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); });
+    if (valid && !ok) {  // SUMO raised part way: the rows after it still need the changes
+        std::lock_guard<std::mutex> lock(touched_mutex);
+        touched.insert(touched.end(), v.gone.begin(), v.gone.end());
+    }
     PyBuffer_Release(&handles_buf);
     PyBuffer_Release(&out_buf);
     if (!ok) return nullptr;
