@@ -258,6 +258,28 @@ def test_kept_objects_do_not_survive_a_state_loaded_from_later(tmp_path):
 
 
 @pytest.mark.sumo
+def test_a_simulation_loaded_anew_is_listened_to():
+    """libsumo.load in the middle of a run (a new MSNet; should it be where the old one
+    was, SUMO's time going back to the begin makes the read register the listener
+    again all the same): a vehicle removed later raises SUMO's error, it is not read
+    from its freed object."""
+    files = read_sumocfg(HILLTOWN)
+    args = sumo_arguments(files, RunOptions(config=HILLTOWN, end_s=400.0))
+    conn = adapter.start(args)
+    try:
+        reader = object_reader(conn)
+        read_along(conn, reader, 60, seed=10)
+        conn.api.load(args)
+        rows, _ = read_along(conn, reader, 60, seed=11)
+        gone = rows.ids[len(rows.ids) // 3]
+        conn.api.vehicle.remove(gone)
+        with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{gone}' is not known"):
+            read_speeds(reader, rows)
+    finally:
+        conn.close()
+
+
+@pytest.mark.sumo
 def test_kept_objects_do_not_survive_their_simulation():
     """A reader's handles of a closed simulation, read in the next one (the same ids, the
     reader's epoch and number carried over): looked up again, so the values are the new

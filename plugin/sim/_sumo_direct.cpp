@@ -38,11 +38,12 @@
 // once, between steps). The module registers such a listener: every vehicle object that
 // any state change names (built, departed, teleported, arrived, rerouted, ...) is looked
 // up by id again at the next read, which raises SUMO's error for a deleted vehicle as
-// libsumo's getters do. All kept addresses are dropped (epoch) when the simulation is
-// another MSNet, when SUMO's time moved by other than one step since the last read (a
-// loaded state, which frees every vehicle without telling the listeners; or steps
-// without a read), and when another reader (token) read in between, since the first
-// read after a state change consumes it.
+// libsumo's getters do. All kept addresses are dropped (epoch), and the listener is
+// registered again, when the simulation is another MSNet or SUMO's time moved by other
+// than one step since the last read (a loaded state, which frees every vehicle without
+// telling the listeners; a simulation loaded anew; or steps without a read); and the
+// kept addresses are dropped when another reader (token) read in between, since the
+// first read after a state change consumes it.
 //
 // read_lanes_at(ids, handles, codes, pos, epoch, token) reads the lane code and lane
 // position of some of those rows (a gather of the handles; the listener's re-reads) the
@@ -409,15 +410,18 @@ struct Validity {
 };
 bool validity(long long their_epoch, long long token, bool consume, Validity& v) {
     try {
-        void* net = objects.net();
-        if (net != listened_net) listen(net);  // another simulation
         // SUMO's time moved other than by one step (or not at all) since the last read:
         // a state loaded (simulation.loadState frees every vehicle without telling the
-        // listeners), or steps without a read; either way the handles are not trusted
+        // listeners), a simulation loaded anew (libsumo.load: maybe a new MSNet where the
+        // old one was), or steps without a read. Then, as in another simulation, the
+        // listener is registered again (once) and no handle is trusted.
+        void* net = objects.net();
         double now = objects.time();
         double moved = now - last_time;
-        if (moved != 0.0 && std::abs(moved - objects.step_length()) > 1e-9) ++epoch;
         last_time = now;
+        if (net != listened_net || (moved != 0.0 &&
+                                    std::abs(moved - objects.step_length()) > 1e-9))
+            listen(net);
         if (token != last_token) ++epoch;  // another reader consumed the state changes
         last_token = token;
         std::lock_guard<std::mutex> lock(touched_mutex);
