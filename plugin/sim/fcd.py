@@ -227,7 +227,7 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None, ker
     t = df["time_s"].to_numpy()
     in_time_order = bool(n) and bool((t[1:] >= t[:-1]).all())
     have_xy = "x_m" in df.columns and "y_m" in df.columns
-    if kernels is not None and in_time_order:
+    if kernels is not None and in_time_order and code.min() >= 0:
         first, tele = np.empty(n, bool), np.empty(n, bool)
         none = np.zeros(0)
         x, y = ((df["x_m"].to_numpy(dtype=float), df["y_m"].to_numpy(dtype=float)) if have_xy
