@@ -70,10 +70,11 @@ PREFETCH_AHEAD = 2
 
 
 @intrinsic
-def _prefetch_row(typingctx, arr, row):
-    """Ask for the cache line of ``arr[row, 0]`` (a 2-d C-contiguous array; ``row``
-    within it): LLVM's ``prefetch`` (read, keep in all cache levels). It changes no value."""
-    sig = nb_types.void(arr, row)
+def _prefetch_at(typingctx, arr, row, offset):
+    """Ask for the cache line ``offset`` bytes into row ``row`` of ``arr`` (a 2-d
+    C-contiguous array; ``row`` within it): LLVM's ``prefetch`` (read, keep in all cache
+    levels). It changes no value (and, a hint, never faults)."""
+    sig = nb_types.void(arr, row, offset)
 
     def codegen(context, builder, signature, args):
         ary = context.make_array(signature.args[0])(context, builder, args[0])
@@ -82,15 +83,25 @@ def _prefetch_row(typingctx, arr, row):
                                        [args[1], zero], wraparound=False, boundscheck=False)
         i8p = ir.PointerType(ir.IntType(8))
         i32 = ir.IntType(32)
+        at = builder.gep(builder.bitcast(ptr, i8p), [args[2]])
         # the intrinsic's name carries its pointer type: opaque pointers from LLVM 15
         name = "llvm.prefetch.p0" if llvm_version_info >= (15,) else "llvm.prefetch.p0i8"
         fn = cgutils.get_or_insert_function(
             builder.module, ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32]), name)
-        builder.call(fn, [builder.bitcast(ptr, i8p), ir.Constant(i32, 0), ir.Constant(i32, 3),
-                          ir.Constant(i32, 1)])
+        builder.call(fn, [at, ir.Constant(i32, 0), ir.Constant(i32, 3), ir.Constant(i32, 1)])
         return context.get_dummy_value()
 
     return sig, codegen
+
+
+@njit(inline="always")
+def _prefetch_row(arr, row):
+    """Ask for every cache line of ``arr[row]`` (the rows of the slot table span up to
+    four): :func:`_prefetch_at` at 64-byte steps and at the row's last byte."""
+    nbytes = arr.shape[1] * arr.itemsize
+    for offset in range(0, nbytes, 64):
+        _prefetch_at(arr, row, offset)
+    _prefetch_at(arr, row, nbytes - 1)
 
 
 def _jit(fn):
