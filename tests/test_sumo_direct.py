@@ -261,16 +261,23 @@ def test_kept_objects_do_not_survive_a_state_loaded_from_later(tmp_path):
 def test_a_simulation_loaded_anew_is_listened_to():
     """libsumo.load in the middle of a run (a new MSNet; should it be where the old one
     was, SUMO's time going back to the begin makes the read register the listener
-    again all the same): a vehicle removed later raises SUMO's error, it is not read
-    from its freed object."""
+    again all the same): the lane codes are those of the new simulation's lanes, and a
+    vehicle removed later raises SUMO's error, it is not read from its freed object."""
     files = read_sumocfg(HILLTOWN)
     args = sumo_arguments(files, RunOptions(config=HILLTOWN, end_s=400.0))
     conn = adapter.start(args)
     try:
         reader = object_reader(conn)
+        lanes = [lane for lane in conn.api.lane.getIDList() if not lane.startswith(":")]
+        code_of = {lane: k for k, lane in enumerate(sorted(lanes))}
+        reader.bind_lanes(code_of)
         read_along(conn, reader, 60, seed=10)
         conn.api.load(args)
         rows, _ = read_along(conn, reader, 60, seed=11)
+        codes, pos = reader.lane_codes_at(rows.ids, rows.handles.copy())
+        v = conn.api.vehicle
+        assert_array_equal(codes, [code_of.get(v.getLaneID(i), -1) for i in rows.ids])
+        assert_array_equal(pos, [v.getLanePosition(i) for i in rows.ids])
         gone = rows.ids[len(rows.ids) // 3]
         conn.api.vehicle.remove(gone)
         with pytest.raises(conn.api.TraCIException, match=f"Vehicle '{gone}' is not known"):

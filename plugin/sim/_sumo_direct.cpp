@@ -132,7 +132,7 @@ public:
 TouchListener* listener = nullptr;  // never deleted: an MSNet may still hold it
 void* listened_net = nullptr;  // the MSNet it is registered with
 long long epoch = 1;  // kept addresses are valid in this epoch only
-long long nets = 0;  // listen() calls: which simulation the lane objects below belong to
+long long nets = 0;  // new networks listened to: which the lane objects below belong to
 std::unordered_map<const void*, long long> lane_object_codes;  // MSLane* -> code
 long long lane_objects_net = -1;  // the value of nets they were found in
 long long last_token = 0;  // the reader that read last
@@ -213,11 +213,14 @@ std::string mangled(const std::string& name) {
 
 // Registers the listener with the simulation now running (once) and drops every kept
 // address. Throws what MSNet::getInstance throws without a simulation.
-void listen(void* net) {
+// new_network: the lanes may be other objects too (another simulation; SUMO's time
+// went back, as with libsumo.load), so the lane objects are found again at the next
+// read_lanes_at (some 10 ms on the city's 9,000 lanes).
+void listen(void* net, bool new_network) {
     objects.remove(net, listener);  // not there: nothing happens
     objects.add(net, listener);
     listened_net = net;
-    ++nets;
+    if (new_network) ++nets;
     std::lock_guard<std::mutex> lock(touched_mutex);
     touched.clear();
     ++epoch;
@@ -281,7 +284,7 @@ std::string bind_objects(const char* path) {
     objects.step_length = reinterpret_cast<double (*)()>(sym[17]);
     if (!listener) listener = new TouchListener();
     try {
-        listen(objects.net());
+        listen(objects.net(), true);
     } catch (const std::exception& e) {
         return std::string("no simulation: ") + e.what();
     }
@@ -419,9 +422,10 @@ bool validity(long long their_epoch, long long token, bool consume, Validity& v)
         double now = objects.time();
         double moved = now - last_time;
         last_time = now;
-        if (net != listened_net || (moved != 0.0 &&
-                                    std::abs(moved - objects.step_length()) > 1e-9))
-            listen(net);
+        if (net != listened_net || moved < 0.0)
+            listen(net, true);
+        else if (moved != 0.0 && std::abs(moved - objects.step_length()) > 1e-9)
+            listen(net, false);
         if (token != last_token) ++epoch;  // another reader consumed the state changes
         last_token = token;
         std::lock_guard<std::mutex> lock(touched_mutex);
