@@ -6,6 +6,7 @@ Usage::
     python bench/bench_command.py grid [--end 600] [--pairs 5] [--battery] [--paired]
     python bench/bench_command.py fcd CFG.sumocfg [--end S] [--pairs 5]
     python bench/bench_command.py profile CFG.sumocfg [--end S]
+    python bench/bench_command.py ab CFG.sumocfg [--end S]
 
 Method
 ------
@@ -51,6 +52,11 @@ rolling hills of ±12 m, one EV every 0.25 s) and writes a ``.sumocfg`` for it.
 --fcd-output.acceleration`` (the plain SUMO run that records the FCD, docs/plugin.md)
 with ``roadload -q fcd fcd.parquet --net NET --vtypes FILES --routes FILES`` on the FCD
 the round's own ``sumo`` run wrote; the ratio is the replay's time over the SUMO run's.
+
+``ab`` runs the listener once, in this process, alternating in blocks of four steps
+between reading SUMO's vehicle objects and reading through libsumo's public C++
+functions (:func:`ab_reads`), and prints the listener's share of SUMO's step for each
+(the steps with at least 300 vehicles).
 
 ``profile`` runs ``roadload run`` once under ``python -X importtime`` (the modules
 imported, by their cumulative time) and once in this process, phase by phase: imports,
@@ -517,10 +523,75 @@ def numba_costs(cfg: Path, end: float, out_dir: Path) -> dict:
     return out
 
 
+# ------------------------------------------------------------------ ab
+
+
+def ab_reads(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
+    """The listener reading SUMO's vehicle objects (A) against libsumo's public C++
+    functions (B), in one run, in blocks of four steps (A B B A or B A A B at random);
+    the listener's time against SUMO's step for each, over the steps with at least
+    ``min_vehicles`` computed. In B steps the module's clock of reads is kept going (a
+    read of no vehicle, untimed), as in a run that reads every step: otherwise the first
+    A step after a B block finds SUMO's time moved by two steps and looks every vehicle
+    up again."""
+    sys.path.insert(0, str(ROOT))
+    import numpy as np
+
+    from roadload.io.net import cached_lane_index
+    from roadload.sim import adapter, runner
+
+    files = runner.read_sumocfg(cfg)
+    catalog = runner.VTypeCatalog(files.route_files + files.additional_files)
+    catalog.check()
+    lanes, _ = cached_lane_index(files.net_file)
+    conn = adapter.start(runner.sumo_arguments(files, runner.RunOptions(config=cfg, end_s=end)))
+    try:
+        catalog.conn = conn
+        lis = runner.RoadLoadListener(conn, lanes, catalog)
+        reader = lis.reader
+        objects = reader._read_speeds
+        if objects is None:
+            raise SystemExit("the vehicle objects are not available here (ROADLOAD_LIBSUMO?)")
+        mod = adapter.direct(conn)
+        no_ids, no_int, no_float = [], np.zeros(0, np.int64), np.zeros(0)
+        rng = np.random.default_rng(1)
+        lis_t, sumo_t = {True: [], False: []}, {True: [], False: []}
+        k, flip = 0, False
+        pc = time.perf_counter
+        while conn.running():
+            if k % 4 == 0:
+                flip = bool(rng.integers(2))
+            a = (k % 4 in (0, 3)) != flip
+            k += 1
+            reader._read_speeds = objects if a else None
+            t0 = pc()
+            conn.step()
+            t1 = pc()
+            lis.step()
+            t2 = pc()
+            if not a:
+                mod.read_lanes_at(no_ids, no_int, no_int, no_float, reader._epoch, reader._token)
+            if lis._cs.n >= min_vehicles:
+                lis_t[a].append(t2 - t1)
+                sumo_t[a].append(t1 - t0)
+        lis.finish()
+    finally:
+        conn.close()
+    out = {}
+    for a, name in ((True, "objects"), (False, "public")):
+        li, su = np.asarray(lis_t[a]), np.asarray(sumo_t[a])
+        out[name] = {"steps": int(li.size), "listener_ms": 1e3 * float(li.mean()),
+                     "sumo_ms": 1e3 * float(su.mean()), "share": float(li.sum() / su.sum())}
+        print(f"{name:8s} {li.size} steps with >= {min_vehicles} vehicles: listener "
+              f"{1e3 * li.mean():.3f} ms, SUMO {1e3 * su.mean():.3f} ms a step; listener / "
+              f"SUMO {100 * li.sum() / su.sum():.2f} %")
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile"))
-    ap.add_argument("config", nargs="?", default=None, help=".sumocfg (run, fcd, profile)")
+    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "ab"))
+    ap.add_argument("config", nargs="?", default=None, help=".sumocfg (run, fcd, profile, ab)")
     ap.add_argument("--end", type=float, default=None, help="end time [s] (default: the "
                     "configuration's; grid: 600)")
     ap.add_argument("--pairs", type=int, default=5, help="rounds")
@@ -554,6 +625,8 @@ def main(argv=None) -> int:
                             Path(a.baseline).resolve() if a.baseline else None, a.paired)
         elif a.mode == "fcd":
             res = bench_fcd(cfg, end, a.pairs, tmp)
+        elif a.mode == "ab":
+            res = ab_reads(cfg, end)
         else:
             res = profile(cfg, end, tmp)
             res["numba"] = numba_costs(cfg, end, tmp)
