@@ -395,12 +395,18 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
 @pytest.mark.sumo
 def test_departure_info_in_one_call_is_libsumos(hilltown):
     """Every vehicle that departs in 400 s of hilltown: vType, route id and the first and
-    last edge of its route as libsumo's Python getters give them; the step's id lists
-    (departed, arrived, teleports) in one call as libsumo's."""
+    last edge of its route as libsumo's Python getters give them, and with the places
+    (through the vehicle objects, in the same call) its lane code, position and a handle
+    that reads its speed; the step's id lists (departed, arrived, teleports) in one call
+    as libsumo's."""
     from roadload.sim import _sumo_direct
 
     conn = hilltown
     reader = adapter.StateReader(conn)
+    objects = object_reader(conn)
+    lanes = [lane for lane in conn.api.lane.getIDList() if not lane.startswith(":")]
+    code_of = {lane: k for k, lane in enumerate(sorted(lanes))}
+    objects.bind_lanes(code_of)
     v = conn.api.vehicle
     departed = arrived = 0
     while conn.running():
@@ -412,6 +418,16 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
         assert info.first_edges == [v.getRoute(i)[0] for i in ids]
         assert info.last_edges == [v.getRoute(i)[-1] for i in ids]
         assert_array_equal(info.speeds, [v.getSpeed(i) for i in ids])
+        assert info.lane_codes is None
+        placed = objects.depart_info(ids, places=True)
+        assert placed[:4] == info[:4]
+        assert_array_equal(placed.speeds, info.speeds)
+        assert_array_equal(placed.lane_codes, [code_of.get(v.getLaneID(i), -1) for i in ids])
+        assert_array_equal(placed.lane_pos_m, [v.getLanePosition(i) for i in ids])
+        assert (placed.handles != 0).all()
+        rows = Rows()
+        rows.ids, rows.handles = list(ids), placed.handles.copy()
+        assert_array_equal(read_speeds(objects, rows), info.speeds)
         departed += len(ids)
         ev = reader.events()
         assert ev.departed == ids
@@ -424,6 +440,10 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
         _sumo_direct.depart_info(["no-such-car"])
     with pytest.raises(TypeError):
         _sumo_direct.depart_info("ab")
+    with pytest.raises(TypeError, match="go together"):
+        _sumo_direct.depart_info([], np.zeros(0, np.int64))
+    with pytest.raises(conn.api.TraCIException, match="not known"):
+        objects.depart_info(["no-such-car"], places=True)
 
 
 @pytest.mark.sumo

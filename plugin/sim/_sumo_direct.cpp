@@ -442,6 +442,27 @@ bool validity(long long their_epoch, long long token, bool consume, Validity& v)
     return true;
 }
 
+// libsumo::Vehicle::getSpeed of an MSVehicle object.
+double object_speed(const void* veh) {
+    return objects.visible(veh) ? objects.speed_of(veh) : INVALID_DOUBLE_VALUE;
+}
+
+long long lane_object_code(const void* lane);
+
+// libsumo::Vehicle::getLaneID (as its code) and getLanePosition of an MSVehicle object.
+void object_lane(const void* veh, long long& code, double& pos) {
+    const bool on_road = objects.on_road(veh);
+    code = on_road ? lane_object_code(objects.lane(veh)) : -1;
+    pos = on_road || objects.parking(veh) ? objects.lane_pos(veh) : INVALID_DOUBLE_VALUE;
+}
+
+// The MSVehicle object of vehicle id (SUMO's error for an unknown id), or nullptr for a
+// vehicle of another class (meso's).
+const void* object_of(const std::string& id) {
+    const void* veh = objects.vehicle_of(id);
+    return *static_cast<const void* const*>(veh) == objects.vptr ? veh : nullptr;
+}
+
 // For each row i: fast(i, veh) with the vehicle's MSVehicle object, kept in handles[i]
 // where that is valid, else looked up by ids[i] and kept; by_id(i, id) for a vehicle that
 // is not an MSVehicle (handle 0). Errors as for_each_handle.
@@ -454,13 +475,12 @@ bool for_each_vehicle(PyObject* ids, Py_ssize_t n, long long* handles, const Val
             veh = nullptr;
         if (!veh) {
             if (!id) return false;  // ask for the id
-            veh = objects.vehicle_of(*id);  // SUMO's error for an unknown id
-            if (*static_cast<const void* const*>(veh) != objects.vptr) {  // not an MSVehicle
-                handles[i] = 0;
+            veh = object_of(*id);
+            handles[i] = reinterpret_cast<long long>(veh);
+            if (!veh) {  // not an MSVehicle
                 by_id(i, *id);
                 return true;
             }
-            handles[i] = reinterpret_cast<long long>(veh);
         }
         fast(i, veh);
         return true;
@@ -504,9 +524,7 @@ PyObject* read_speeds(PyObject*, PyObject* args) {
     bool ok = valid &&
               for_each_vehicle(
                   ids, n, static_cast<long long*>(handles_buf.buf), v,
-                  [&](Py_ssize_t i, const void* veh) {
-                      out[i] = objects.visible(veh) ? objects.speed_of(veh) : INVALID_DOUBLE_VALUE;
-                  },
+                  [&](Py_ssize_t i, const void* veh) { out[i] = object_speed(veh); },
                   [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); });
     if (valid && !ok) {  // SUMO raised part way: the rows after it still need the changes
         std::lock_guard<std::mutex> lock(touched_mutex);
@@ -573,13 +591,7 @@ PyObject* read_lanes_at(PyObject*, PyObject* args) {
     bool ok = validity(their_epoch, token, false, v) &&
               for_each_vehicle(
                   ids, n, static_cast<long long*>(handles_buf.buf), v,
-                  [&](Py_ssize_t i, const void* veh) {
-                      // libsumo's getLaneID and getLanePosition
-                      const bool on_road = objects.on_road(veh);
-                      codes[i] = on_road ? lane_object_code(objects.lane(veh)) : -1;
-                      pos[i] = on_road || objects.parking(veh) ? objects.lane_pos(veh)
-                                                               : INVALID_DOUBLE_VALUE;
-                  },
+                  [&](Py_ssize_t i, const void* veh) { object_lane(veh, codes[i], pos[i]); },
                   [&](Py_ssize_t i, const std::string& id) { lane_by_id(id, codes[i], pos[i]); });
     PyBuffer_Release(&handles_buf);
     PyBuffer_Release(&codes_buf);
@@ -653,15 +665,51 @@ PyObject* py_str(const std::string& value) {
 // depart_info(ids) -> (type ids, route ids, first edges, last edges): lists of str, of
 // libsumo's getTypeID and getRouteID and of the first and last edge of getRoute ("" for
 // an empty route), without a Python string for every edge of every route.
+//
+// depart_info(ids, handles, codes, pos, speeds, epoch, token) -> the same, and, through the
+// vehicle objects, each vehicle's handle, lane code, lane position and speed (the
+// departures' reads in one call; the handles are found, none is taken as given).
 PyObject* depart_info(PyObject*, PyObject* args) {
     PyObject* ids;
-    if (!PyArg_ParseTuple(args, "O", &ids)) return nullptr;
+    PyObject* handles_obj = nullptr;
+    PyObject* codes_obj = nullptr;
+    PyObject* pos_obj = nullptr;
+    PyObject* speeds_obj = nullptr;
+    long long their_epoch = 0, token = 0;
+    if (!PyArg_ParseTuple(args, "O|OOOOLL", &ids, &handles_obj, &codes_obj, &pos_obj,
+                          &speeds_obj, &their_epoch, &token))
+        return nullptr;
     if (!type_of || !route_id_of || !route_of) {
         PyErr_SetString(PyExc_RuntimeError, "not bound");
         return nullptr;
     }
     if (!check_ids(ids)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    // the object reads: all four buffers, or none
+    Py_buffer bufs[4];
+    int held = 0;
+    const bool places = handles_obj != nullptr;
+    if (places) {
+        if (!speeds_obj) {
+            PyErr_SetString(PyExc_TypeError, "handles, codes, pos and speeds go together");
+            return nullptr;
+        }
+        if (!object_read_start(ids, handles_obj, &bufs[0])) return nullptr;
+        held = 1;
+        bool got = typed_buffer<long long>(codes_obj, &bufs[1], "qlL", n, "codes") &&
+                   ++held && typed_buffer<double>(pos_obj, &bufs[2], "d", n, "pos") &&
+                   ++held && typed_buffer<double>(speeds_obj, &bufs[3], "d", n, "speeds") &&
+                   ++held;
+        Validity v;  // keeps the module's clock, lanes and listener current
+        if (!got || !validity(their_epoch, token, false, v)) {
+            for (int k = 0; k < held; ++k) PyBuffer_Release(&bufs[k]);
+            return nullptr;
+        }
+    }
+    long long* handles = places ? static_cast<long long*>(bufs[0].buf) : nullptr;
+    long long* codes = places ? static_cast<long long*>(bufs[1].buf) : nullptr;
+    double* pos = places ? static_cast<double*>(bufs[2].buf) : nullptr;
+    double* speeds = places ? static_cast<double*>(bufs[3].buf) : nullptr;
     PyObject* lists[4] = {PyList_New(n), PyList_New(n), PyList_New(n), PyList_New(n)};
     bool ok = lists[0] && lists[1] && lists[2] && lists[3];
     auto put = [&](int k, Py_ssize_t i, const std::string& value) {
@@ -679,8 +727,19 @@ PyObject* depart_info(PyObject*, PyObject* args) {
             put_ok = put(0, i, type_of(id)) && put(1, i, route_id_of(id)) &&
                      put(2, i, edges.empty() ? none : edges.front()) &&
                      put(3, i, edges.empty() ? none : edges.back());
+            if (!places) return;
+            const void* veh = object_of(id);
+            handles[i] = reinterpret_cast<long long>(veh);
+            if (veh) {
+                speeds[i] = object_speed(veh);
+                object_lane(veh, codes[i], pos[i]);
+            } else {
+                speeds[i] = getters[0](id);
+                lane_by_id(id, codes[i], pos[i]);
+            }
         });
     }
+    for (int k = 0; k < held; ++k) PyBuffer_Release(&bufs[k]);
     if (!ok || !put_ok) {
         for (PyObject* list : lists) Py_XDECREF(list);
         if (!PyErr_Occurred()) PyErr_NoMemory();
@@ -775,7 +834,8 @@ PyMethodDef methods[] = {
     {"read_lanes", read_lanes, METH_VARARGS,
      "read_lanes(ids, codes, pos): each vehicle's lane code (-1: unknown) and position"},
     {"depart_info", depart_info, METH_VARARGS,
-     "depart_info(ids) -> (type ids, route ids, first edges, last edges)"},
+     "depart_info(ids[, handles, codes, pos, speeds, epoch, token]) -> (type ids, route "
+     "ids, first edges, last edges)"},
     {"events", events, METH_NOARGS,
      "events() -> (departed, arrived, starting teleport, ending teleport) id lists"},
     {"step", step, METH_VARARGS,

@@ -438,13 +438,18 @@ class VehicleState(NamedTuple):
 
 class DepartInfo(NamedTuple):
     """Per departed vehicle: type id, route id, first and last edge of the route, and
-    the speed it was inserted with."""
+    the speed it was inserted with; with ``places`` (:meth:`StateReader.depart_info`)
+    also its lane code and lane position (:meth:`StateReader.lane_codes_at`) and its
+    handle (:meth:`StateReader.read`), else None."""
 
     type_ids: list
     route_ids: list
     first_edges: list
     last_edges: list
     speeds: np.ndarray
+    lane_codes: np.ndarray | None = None
+    lane_pos_m: np.ndarray | None = None
+    handles: np.ndarray | None = None
 
 
 def _getters(conn: Connection, domain: str, methods) -> tuple:
@@ -581,8 +586,17 @@ class StateReader:
         dep, arr, t_start, t_end = self._events
         return StepEvents(dep(), arr(), t_start(), t_end())
 
-    def depart_info(self, ids) -> DepartInfo:
+    def depart_info(self, ids, places: bool = False) -> DepartInfo:
+        """:class:`DepartInfo` of ``ids``; ``places``: with their lane codes, positions
+        and handles where the reader reads SUMO's vehicle objects (all in one call)."""
         mod = direct(self.conn)
+        if mod is not None and places and self._read_speeds is not None:
+            n = len(ids)
+            handles, codes = np.zeros(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+            pos, speeds = np.empty(n), np.empty(n)
+            types, routes, first, last = mod.depart_info(ids, handles, codes, pos, speeds,
+                                                         self._epoch, self._token)
+            return DepartInfo(types, routes, first, last, speeds, codes, pos, handles)
         if mod is not None:  # one call, no Python string for every edge of the routes
             types, routes, first, last = mod.depart_info(ids)
         else:

@@ -301,12 +301,15 @@ class CompiledStepper(NumpyStepper):
         if admitted is None:
             return
         keep, slots, tix = admitted
-        speeds = info.speeds
+        speeds, code, pos, handles = info.speeds, info.lane_codes, info.lane_pos_m, info.handles
         if len(keep) < len(ids):
             ids = [ids[k] for k in keep]
             speeds = speeds[keep]
-        handles = np.zeros(len(ids), dtype=np.int64)
-        code, pos = lis.reader.lane_codes_at(ids, handles)
+            if code is not None:
+                code, pos, handles = code[keep], pos[keep], handles[keep]
+        if code is None:  # (depart_info read no places)
+            handles = np.zeros(len(ids), dtype=np.int64)
+            code, pos = lis.reader.lane_codes_at(ids, handles)
         traced = np.array([v in lis.trace_ids for v in ids] if lis.trace_ids
                           else [False] * len(ids), dtype=bool)
         cs, t, types = lis._cs, lis.table, lis._type_arrays
@@ -542,7 +545,7 @@ class RoadLoadListener(EnergyBook):
         if ev.departed:
             slot_of = self._slot_of
             ids = [v for v in ev.departed if v not in slot_of]
-            info = self.reader.depart_info(ids)
+            info = self.reader.depart_info(ids, places=self._joins_read_places())
             routes = [r if r and not r.startswith("!") else f"{a}->{b}"  # a trip: its OD
                       for r, a, b in zip(info.route_ids, info.first_edges, info.last_edges)]
             both = []  # inserted and gone in one step
