@@ -211,6 +211,16 @@ std::string mangled(const std::string& name) {
            "ERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE";
 }
 
+// dlsym of each of names (n) in handle into sym; "" when all are found, else the first
+// name that is not.
+std::string find_symbols(void* handle, const char* const* names, int n, void** sym) {
+    for (int i = 0; i < n; ++i) {
+        sym[i] = dlsym(handle, names[i]);
+        if (!sym[i]) return names[i];
+    }
+    return "";
+}
+
 // Registers the listener with the simulation now running (once) and drops every kept
 // address. Throws what MSNet::getInstance throws without a simulation.
 // new_network: the lanes may be other objects too (another simulation; SUMO's time
@@ -226,13 +236,11 @@ void listen(void* net, bool new_network) {
     ++epoch;
 }
 
-// Finds SUMO's symbols of the vehicle objects in the loaded module at path, checks the
+// Finds SUMO's symbols of the vehicle objects in the loaded module (handle), checks the
 // listener layout and listens to the simulation now running. "" when the object reads are
 // available, else why not.
-std::string bind_objects(const char* path) {
+std::string bind_objects(void* handle) {
     have_objects = false;
-    void* handle = dlopen(path, RTLD_NOW | RTLD_NOLOAD);
-    if (!handle) return "libsumo is not loaded";
     const char* names[] = {
         "_ZN7libsumo6Helper10getVehicleERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE",
         "_ZN7libsumo7Vehicle9isVisibleEPK11SUMOVehicle",
@@ -256,14 +264,8 @@ std::string bind_objects(const char* path) {
     };
     const int n = sizeof(names) / sizeof(names[0]);
     void* sym[n];
-    for (int i = 0; i < n; ++i) {
-        sym[i] = dlsym(handle, names[i]);
-        if (!sym[i]) {
-            dlclose(handle);
-            return std::string("SUMO's ") + names[i] + " not found";
-        }
-    }
-    dlclose(handle);
+    std::string missing = find_symbols(handle, names, n, sym);
+    if (!missing.empty()) return "SUMO's " + missing + " not found";
     // libsumo's own listener: [offset, typeinfo, ~D1, ~D0, vehicleStateChanged]
     void* const* helper_vtable = static_cast<void* const*>(sym[8]);
     if (helper_vtable[2] != sym[9] || helper_vtable[3] != sym[10] || helper_vtable[4] != sym[11])
@@ -335,49 +337,43 @@ PyObject* bind(PyObject*, PyObject* args) {
         found.push_back(reinterpret_cast<DoubleGetter>(fn));
     }
     Py_DECREF(seq);
-    void* step = dlsym(handle, "_ZN7libsumo10Simulation4stepEd");
-    void* lane = dlsym(handle, mangled("getLaneID").c_str());
-    void* pos = dlsym(handle, mangled("getLanePosition").c_str());
-    void* type = dlsym(handle, mangled("getTypeID").c_str());
-    void* route_id = dlsym(handle, mangled("getRouteID").c_str());
-    void* route = dlsym(handle, mangled("getRoute").c_str());
-    dlclose(handle);  // drops our reference only: Python's import keeps the module loaded
-    if (!step || !lane || !pos || !type || !route_id || !route) {
-        PyErr_Format(PyExc_OSError, "libsumo::Simulation::step(double) or "
-                     "libsumo::Vehicle::getLaneID/getLanePosition/getTypeID/getRouteID/"
-                     "getRoute not found in %s", path);
+    const std::string vehicle_names[5] = {mangled("getLaneID"), mangled("getLanePosition"),
+                                          mangled("getTypeID"), mangled("getRouteID"),
+                                          mangled("getRoute")};
+    const char* fixed[] = {
+        "_ZN7libsumo10Simulation4stepEd",
+        vehicle_names[0].c_str(), vehicle_names[1].c_str(), vehicle_names[2].c_str(),
+        vehicle_names[3].c_str(), vehicle_names[4].c_str(),
+        "_ZN7libsumo10Simulation17getDepartedIDListB5cxx11Ev",
+        "_ZN7libsumo10Simulation16getArrivedIDListB5cxx11Ev",
+        "_ZN7libsumo10Simulation25getStartingTeleportIDListB5cxx11Ev",
+        "_ZN7libsumo10Simulation23getEndingTeleportIDListB5cxx11Ev",
+    };
+    const int n_fixed = sizeof(fixed) / sizeof(fixed[0]);
+    void* sym[n_fixed];
+    std::string missing = find_symbols(handle, fixed, n_fixed, sym);
+    if (!missing.empty()) {
+        dlclose(handle);
+        PyErr_Format(PyExc_OSError, "%s not found in %s", missing.c_str(), path);
         return nullptr;
     }
-    const char* event_names[4] = {"_ZN7libsumo10Simulation17getDepartedIDListB5cxx11Ev",
-                                  "_ZN7libsumo10Simulation16getArrivedIDListB5cxx11Ev",
-                                  "_ZN7libsumo10Simulation25getStartingTeleportIDListB5cxx11Ev",
-                                  "_ZN7libsumo10Simulation23getEndingTeleportIDListB5cxx11Ev"};
-    void* events_found[4];
-    handle = dlopen(path, RTLD_NOW | RTLD_NOLOAD);
-    for (int k = 0; k < 4; ++k) events_found[k] = handle ? dlsym(handle, event_names[k]) : nullptr;
-    if (handle) dlclose(handle);
-    for (int k = 0; k < 4; ++k) {
-        if (!events_found[k]) {
-            PyErr_Format(PyExc_OSError, "%s not found in %s", event_names[k], path);
-            return nullptr;
-        }
-    }
+    sumo_step = reinterpret_cast<Step>(sym[0]);
+    lane_of = reinterpret_cast<StringGetter>(sym[1]);
+    lane_pos = reinterpret_cast<DoubleGetter>(sym[2]);
+    type_of = reinterpret_cast<StringGetter>(sym[3]);
+    route_id_of = reinterpret_cast<StringGetter>(sym[4]);
+    route_of = reinterpret_cast<std::vector<std::string> (*)(const std::string&)>(sym[5]);
     for (int k = 0; k < 4; ++k)
-        event_lists[k] = reinterpret_cast<std::vector<std::string> (*)()>(events_found[k]);
-    type_of = reinterpret_cast<StringGetter>(type);
-    route_id_of = reinterpret_cast<StringGetter>(route_id);
-    route_of = reinterpret_cast<std::vector<std::string> (*)(const std::string&)>(route);
-    lane_of = reinterpret_cast<StringGetter>(lane);
-    lane_pos = reinterpret_cast<DoubleGetter>(pos);
+        event_lists[k] = reinterpret_cast<std::vector<std::string> (*)()>(sym[6 + k]);
     getters.swap(found);
-    sumo_step = reinterpret_cast<Step>(step);
     Py_XDECREF(sumo_error);
     Py_XDECREF(sumo_fatal);
     Py_INCREF(error_class);
     Py_INCREF(fatal_class);
     sumo_error = error_class;
     sumo_fatal = fatal_class;
-    std::string why = bind_objects(path);
+    std::string why = bind_objects(handle);
+    dlclose(handle);  // drops our reference only: Python's import keeps the module loaded
     if (why.empty()) Py_RETURN_NONE;
     return PyUnicode_FromString(why.c_str());
 }
