@@ -447,6 +447,25 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
 
 
 @pytest.mark.sumo
+def test_a_subscriptions_reader_reads_its_subscriptions_not_the_objects(hilltown):
+    """A reader in subscriptions mode on libsumo (where the objects are available):
+    departures are subscribed, also when the places are asked for, and the speeds come
+    from the subscriptions, handles or not."""
+    conn = hilltown
+    reader = adapter.StateReader(conn, mode="subscriptions")
+    assert conn._objects and reader._read_speeds is None
+    ids = []
+    while not ids:
+        conn.step()
+        ids = list(conn.api.simulation.getDepartedIDList())
+    info = reader.depart_info(ids, places=True)
+    assert info.lane_codes is None
+    conn.step()
+    st = reader.read(ids, handles=np.zeros(len(ids), dtype=np.int64))
+    assert_array_equal(st.speed_mps, [conn.api.vehicle.getSpeed(v) for v in ids])
+
+
+@pytest.mark.sumo
 def test_sumo_errors_are_raised_as_libsumo_raises_them(hilltown):
     """An unknown id: libsumo.TraCIException with SUMO's message (what the listener's
     "removed between steps" path catches), and the next read works."""

@@ -573,8 +573,10 @@ class StateReader:
             "getDepartedIDList", "getArrivedIDList", "getStartingTeleportIDList",
             "getEndingTeleportIDList"))
         self._info = _getters(conn, "vehicle", ("getTypeID", "getRouteID", "getRoute"))
-        # the speeds through SUMO's vehicle objects (read with handles), else None
-        self._read_speeds = (direct(conn).read_speeds if getattr(conn, "_objects", False)
+        # the speeds through SUMO's vehicle objects (read with handles; getters mode only:
+        # subscribed vehicles are read from their results), else None
+        self._read_speeds = (direct(conn).read_speeds
+                             if getattr(conn, "_objects", False) and self.mode == "getters"
                              else None)
         self._epoch = 0  # read_speeds: the handles are valid in this epoch
         self._token = next(_READER_TOKENS)
