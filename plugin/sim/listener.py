@@ -611,11 +611,7 @@ class RoadLoadListener(EnergyBook):
         if checked.size:
             # the check: a vehicle short of its lane's end is where v·Δt put it; one
             # that is not has its lane read too (and the rule below ends "on-change")
-            ids = cs.ids
-            handles = cs.col("handle")
-            sub_handles = handles[checked]
-            at = self.reader.positions([ids[i] for i in checked.tolist()], sub_handles)
-            handles[checked] = sub_handles
+            at = self._read_rows(checked, self.reader.positions)
             self.lane_checks += checked.size
             off = self.stepper.strays(checked, at, pos)
             if off.size:
@@ -623,16 +619,12 @@ class RoadLoadListener(EnergyBook):
         lane_ids = None
         if idx.size:
             ids = cs.ids
-            sub = [ids[i] for i in idx.tolist()]
             want_ids = traced is not None and traced.any()  # the trace rows' lane ids
             if want_ids:
-                read_ids, read_pos = self.reader.places(sub)
+                read_ids, read_pos = self.reader.places([ids[i] for i in idx.tolist()])
                 read_code = self.lane_codes(read_ids)
             else:
-                handles = cs.col("handle")
-                sub_handles = handles[idx]
-                read_code, read_pos = self.reader.lane_codes_at(sub, sub_handles)
-                handles[idx] = sub_handles
+                read_code, read_pos = self._read_rows(idx, self.reader.lane_codes_at)
             self.lane_rereads += idx.size
             if not self.stepper.store_rereads(idx, code, pos, end, read_code, read_pos):
                 log.warning("lane positions do not advance by v·Δt (ballistic update, or "
@@ -651,6 +643,17 @@ class RoadLoadListener(EnergyBook):
                 for i in np.flatnonzero(traced).tolist():
                     lane_ids[i] = where[i]
         return code, pos, lane_ids
+
+    def _read_rows(self, rows, read):
+        """``read(ids, handles)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
+        or :meth:`~roadload.sim.adapter.StateReader.lane_codes_at`) of the compute set's
+        ``rows``, with their handles gathered and scattered back (the read may find some)."""
+        cs = self._cs
+        handles = cs.col("handle")
+        gathered = handles[rows]
+        out = read([cs.ids[i] for i in rows.tolist()], gathered)
+        handles[rows] = gathered
+        return out
 
     def _moves_as_predicted(self, code, pos, read_code, read_pos) -> bool:
         """The re-read lanes and positions are what SUMO's update allows: on the same
