@@ -157,6 +157,22 @@ bool typed_buffer(PyObject* obj, Py_buffer* view, const char* formats, Py_ssize_
     return ok;
 }
 
+// A writable buffer of typed_buffer's, released when it goes out of scope.
+struct Buffer {
+    Py_buffer view;
+    bool held = false;
+    template <typename T>
+    bool get(PyObject* obj, const char* formats, Py_ssize_t n, const char* what) {
+        held = typed_buffer<T>(obj, &view, formats, n, what);
+        return held;
+    }
+    template <typename T>
+    T* data() { return static_cast<T*>(view.buf); }
+    ~Buffer() {
+        if (held) PyBuffer_Release(&view);
+    }
+};
+
 // ids is a list or tuple (else TypeError, and false).
 bool check_ids(PyObject* ids) {
     if (PyList_Check(ids) || PyTuple_Check(ids)) return true;
@@ -389,14 +405,12 @@ PyObject* read(PyObject*, PyObject* args) {
         PyErr_SetString(PyExc_IndexError, "no such getter bound");
         return nullptr;
     }
-    Py_buffer out;
-    if (!typed_buffer<double>(out_obj, &out, "d", PySequence_Fast_GET_SIZE(ids), "out"))
-        return nullptr;
+    Buffer out;
+    if (!out.get<double>(out_obj, "d", PySequence_Fast_GET_SIZE(ids), "out")) return nullptr;
     DoubleGetter get = getters[k];
-    double* values = static_cast<double*>(out.buf);
-    bool ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) { values[i] = get(id); });
-    PyBuffer_Release(&out);
-    if (!ok) return nullptr;
+    double* values = out.data<double>();
+    if (!for_each_id(ids, [&](Py_ssize_t i, const std::string& id) { values[i] = get(id); }))
+        return nullptr;
     Py_RETURN_NONE;
 }
 
@@ -484,14 +498,14 @@ bool for_each_vehicle(PyObject* ids, Py_ssize_t n, long long* handles, const Val
 }
 
 // The arguments common to the object reads: ids, the handles buffer, the epoch and token.
-bool object_read_start(PyObject* ids, PyObject* handles_obj, Py_buffer* handles_buf) {
+bool object_read_start(PyObject* ids, PyObject* handles_obj, Buffer& handles) {
     if (!have_objects || getters.empty()) {
         PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
         return false;
     }
     if (!check_ids(ids)) return false;
-    return typed_buffer<long long>(handles_obj, handles_buf, "qlL",
-                                   PySequence_Fast_GET_SIZE(ids), "handles");
+    return handles.get<long long>(handles_obj, "qlL", PySequence_Fast_GET_SIZE(ids),
+                                  "handles");
 }
 
 // read_speeds(ids, handles, out, epoch, token) -> epoch: out[i] = the speed of ids[i]
@@ -507,28 +521,22 @@ PyObject* read_speeds(PyObject*, PyObject* args) {
     long long their_epoch, token;
     if (!PyArg_ParseTuple(args, "OOOLL", &ids, &handles_obj, &out_obj, &their_epoch, &token))
         return nullptr;
-    Py_buffer handles_buf, out_buf;
-    if (!object_read_start(ids, handles_obj, &handles_buf)) return nullptr;
+    Buffer handles, out_buf;
+    if (!object_read_start(ids, handles_obj, handles)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
-    if (!typed_buffer<double>(out_obj, &out_buf, "d", n, "out")) {
-        PyBuffer_Release(&handles_buf);
-        return nullptr;
-    }
-    double* out = static_cast<double*>(out_buf.buf);
+    if (!out_buf.get<double>(out_obj, "d", n, "out")) return nullptr;
+    double* out = out_buf.data<double>();
     Validity v;
-    bool valid = validity(their_epoch, token, true, v);
-    bool ok = valid &&
-              for_each_vehicle(
-                  ids, n, static_cast<long long*>(handles_buf.buf), v,
-                  [&](Py_ssize_t i, const void* veh) { out[i] = object_speed(veh); },
-                  [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); });
-    if (valid && !ok) {  // SUMO raised part way: the rows after it still need the changes
+    if (!validity(their_epoch, token, true, v)) return nullptr;
+    if (!for_each_vehicle(
+            ids, n, handles.data<long long>(), v,
+            [&](Py_ssize_t i, const void* veh) { out[i] = object_speed(veh); },
+            [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); })) {
+        // SUMO raised part way: the rows after it still need the changes
         std::lock_guard<std::mutex> lock(touched_mutex);
         touched.insert(touched.end(), v.gone.begin(), v.gone.end());
+        return nullptr;
     }
-    PyBuffer_Release(&handles_buf);
-    PyBuffer_Release(&out_buf);
-    if (!ok) return nullptr;
     return PyLong_FromLongLong(epoch);
 }
 
@@ -569,30 +577,21 @@ PyObject* read_lanes_at(PyObject*, PyObject* args) {
     if (!PyArg_ParseTuple(args, "OOOOLL", &ids, &handles_obj, &codes_obj, &pos_obj,
                           &their_epoch, &token))
         return nullptr;
-    Py_buffer handles_buf, codes_buf, pos_buf;
-    if (!object_read_start(ids, handles_obj, &handles_buf)) return nullptr;
+    Buffer handles, codes_buf, pos_buf;
+    if (!object_read_start(ids, handles_obj, handles)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
-    if (!typed_buffer<long long>(codes_obj, &codes_buf, "qlL", n, "codes")) {
-        PyBuffer_Release(&handles_buf);
+    if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
+        !pos_buf.get<double>(pos_obj, "d", n, "pos"))
         return nullptr;
-    }
-    if (!typed_buffer<double>(pos_obj, &pos_buf, "d", n, "pos")) {
-        PyBuffer_Release(&handles_buf);
-        PyBuffer_Release(&codes_buf);
-        return nullptr;
-    }
-    long long* codes = static_cast<long long*>(codes_buf.buf);
-    double* pos = static_cast<double*>(pos_buf.buf);
+    long long* codes = codes_buf.data<long long>();
+    double* pos = pos_buf.data<double>();
     Validity v;
-    bool ok = validity(their_epoch, token, false, v) &&
-              for_each_vehicle(
-                  ids, n, static_cast<long long*>(handles_buf.buf), v,
-                  [&](Py_ssize_t i, const void* veh) { object_lane(veh, codes[i], pos[i]); },
-                  [&](Py_ssize_t i, const std::string& id) { lane_by_id(id, codes[i], pos[i]); });
-    PyBuffer_Release(&handles_buf);
-    PyBuffer_Release(&codes_buf);
-    PyBuffer_Release(&pos_buf);
-    if (!ok) return nullptr;
+    if (!validity(their_epoch, token, false, v) ||
+        !for_each_vehicle(
+            ids, n, handles.data<long long>(), v,
+            [&](Py_ssize_t i, const void* veh) { object_lane(veh, codes[i], pos[i]); },
+            [&](Py_ssize_t i, const std::string& id) { lane_by_id(id, codes[i], pos[i]); }))
+        return nullptr;
     Py_RETURN_NONE;
 }
 
@@ -635,20 +634,16 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
     }
     if (!check_ids(ids)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
-    Py_buffer codes_out, pos_out;
-    if (!typed_buffer<long long>(codes_obj, &codes_out, "qlL", n, "codes")) return nullptr;
-    if (!typed_buffer<double>(pos_obj, &pos_out, "d", n, "pos")) {
-        PyBuffer_Release(&codes_out);
+    Buffer codes_buf, pos_buf;
+    if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
+        !pos_buf.get<double>(pos_obj, "d", n, "pos"))
         return nullptr;
-    }
-    long long* codes = static_cast<long long*>(codes_out.buf);
-    double* pos = static_cast<double*>(pos_out.buf);
-    bool ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) {
-        lane_by_id(id, codes[i], pos[i]);
-    });
-    PyBuffer_Release(&codes_out);
-    PyBuffer_Release(&pos_out);
-    if (!ok) return nullptr;
+    long long* codes = codes_buf.data<long long>();
+    double* pos = pos_buf.data<double>();
+    if (!for_each_id(ids, [&](Py_ssize_t i, const std::string& id) {
+            lane_by_id(id, codes[i], pos[i]);
+        }))
+        return nullptr;
     Py_RETURN_NONE;
 }
 
@@ -682,30 +677,25 @@ PyObject* depart_info(PyObject*, PyObject* args) {
     if (!check_ids(ids)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
     // the object reads: all four buffers, or none
-    Py_buffer bufs[4];
-    int held = 0;
+    Buffer handles_buf, codes_buf, pos_buf, speeds_buf;
     const bool places = handles_obj != nullptr;
     if (places) {
         if (!speeds_obj) {
             PyErr_SetString(PyExc_TypeError, "handles, codes, pos and speeds go together");
             return nullptr;
         }
-        if (!object_read_start(ids, handles_obj, &bufs[0])) return nullptr;
-        held = 1;
-        bool got = typed_buffer<long long>(codes_obj, &bufs[1], "qlL", n, "codes") &&
-                   ++held && typed_buffer<double>(pos_obj, &bufs[2], "d", n, "pos") &&
-                   ++held && typed_buffer<double>(speeds_obj, &bufs[3], "d", n, "speeds") &&
-                   ++held;
         Validity v;  // keeps the module's clock, lanes and listener current
-        if (!got || !validity(their_epoch, token, false, v)) {
-            for (int k = 0; k < held; ++k) PyBuffer_Release(&bufs[k]);
+        if (!object_read_start(ids, handles_obj, handles_buf) ||
+            !codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
+            !pos_buf.get<double>(pos_obj, "d", n, "pos") ||
+            !speeds_buf.get<double>(speeds_obj, "d", n, "speeds") ||
+            !validity(their_epoch, token, false, v))
             return nullptr;
-        }
     }
-    long long* handles = places ? static_cast<long long*>(bufs[0].buf) : nullptr;
-    long long* codes = places ? static_cast<long long*>(bufs[1].buf) : nullptr;
-    double* pos = places ? static_cast<double*>(bufs[2].buf) : nullptr;
-    double* speeds = places ? static_cast<double*>(bufs[3].buf) : nullptr;
+    long long* handles = places ? handles_buf.data<long long>() : nullptr;
+    long long* codes = places ? codes_buf.data<long long>() : nullptr;
+    double* pos = places ? pos_buf.data<double>() : nullptr;
+    double* speeds = places ? speeds_buf.data<double>() : nullptr;
     PyObject* lists[4] = {PyList_New(n), PyList_New(n), PyList_New(n), PyList_New(n)};
     bool ok = lists[0] && lists[1] && lists[2] && lists[3];
     auto put = [&](int k, Py_ssize_t i, const std::string& value) {
@@ -735,7 +725,6 @@ PyObject* depart_info(PyObject*, PyObject* args) {
             }
         });
     }
-    for (int k = 0; k < held; ++k) PyBuffer_Release(&bufs[k]);
     if (!ok || !put_ok) {
         for (PyObject* list : lists) Py_XDECREF(list);
         if (!PyErr_Occurred()) PyErr_NoMemory();
