@@ -537,17 +537,14 @@ def ab_reads(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
     sys.path.insert(0, str(ROOT))
     import numpy as np
 
-    from roadload.io.net import cached_lane_index
     from roadload.sim import adapter, runner
 
-    files = runner.read_sumocfg(cfg)
-    catalog = runner.VTypeCatalog(files.route_files + files.additional_files)
-    catalog.check()
-    lanes, _ = cached_lane_index(files.net_file)
-    conn = adapter.start(runner.sumo_arguments(files, runner.RunOptions(config=cfg, end_s=end)))
+    options = runner.RunOptions(config=cfg, end_s=end)
+    files, catalog, lanes, factors = runner.prepare(options)  # as roadload run reads them
+    conn = adapter.start(runner.sumo_arguments(files, options))
     try:
         catalog.conn = conn
-        lis = runner.RoadLoadListener(conn, lanes, catalog)
+        lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
         reader = lis.reader
         objects = reader._read_speeds
         if objects is None:
