@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import subprocess
+import sys
+import textwrap
 
 import numpy as np
 import pandas as pd
@@ -295,3 +297,87 @@ def test_read_fcd_sorts_by_time_stably_and_drops_rows_without_a_vehicle(tmp_path
     in_order = tmp_path / "sorted.csv"
     in_order.write_text(head + "\n".join([rows[1], rows[3], rows[0], rows[2]]) + "\n")
     pd.testing.assert_frame_equal(read_fcd(in_order), df)
+
+
+def _assert_same_columns(a, b):
+    from dataclasses import fields
+
+    for f in fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if isinstance(x, np.ndarray):
+            assert x.dtype == y.dtype and x.tolist() == y.tolist(), f.name
+        else:
+            assert x == y, f.name
+
+
+def test_parquet_read_without_pandas_gives_read_fcds_rows(scenario):
+    """SUMO's Parquet FCD read into arrays directly (dictionary indices renumbered in
+    the order of first appearance) is :func:`read_fcd`'s frame, column by column."""
+    from roadload.sim.fcd import FcdColumns, _parquet_columns, _read_parquet, read_fcd_columns
+
+    d, _ = scenario
+    direct = _parquet_columns(_read_parquet(d / "plain.parquet"))
+    assert direct is not None  # the file as SUMO writes it takes the direct path
+    _assert_same_columns(direct, FcdColumns.from_frame(read_fcd(d / "plain.parquet")))
+    _assert_same_columns(read_fcd_columns(d / "plain.parquet"), direct)
+
+
+def test_parquet_tables_off_the_direct_path_are_read_as_read_fcd_reads_them(tmp_path):
+    """Hand-made tables: a row without a vehicle (SUMO's empty last step, dropped on both
+    paths), integer times, a text column stored without a dictionary (read as one), rows
+    out of time order (read by read_fcd, which sorts them), a row without a speed
+    (read_fcd's message)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from roadload.sim.fcd import FcdColumns, _parquet_columns, _read_parquet, read_fcd_columns
+
+    def table(times, ids, speeds):
+        n = len(times)
+        return pa.table({
+            "timestep_time": pa.array(times), "vehicle_id": pa.array(ids).dictionary_encode(),
+            "vehicle_type": pa.array(["ev" if i else None for i in ids]).dictionary_encode(),
+            "vehicle_speed": pa.array(speeds, pa.float32()),
+            "vehicle_acceleration": pa.array([0.5] * n, pa.float32()),
+            "vehicle_lane": pa.array(["AB_0" if i else None for i in ids]).dictionary_encode(),
+            "vehicle_pos": pa.array([float(k) for k in range(n)], pa.float32())})
+
+    cases = {
+        "empty-last-step": table([0.0, 0.0, 1.0, 1.0, 2.0], ["b", "a", "a", "b", None],
+                                 [1.0, 2.0, 3.0, 4.0, None]),
+        "integer-times": table([0, 0, 1], ["a", "b", "a"], [1.0, 2.0, 3.0]),
+        "out-of-order": table([1.0, 0.0, 1.0, 0.0], ["a", "a", "b", "b"], [1.0, 2.0, 3.0, 4.0]),
+    }
+    plain = table([0.0, 1.0], ["a", "a"], [1.0, 2.0])
+    cases["plain-text"] = plain.set_column(1, "vehicle_id", pa.array(["a", "a"]))
+    for name, tab in cases.items():
+        path = tmp_path / f"{name}.parquet"
+        pq.write_table(tab, path)
+        ours = read_fcd_columns(path)
+        _assert_same_columns(ours, FcdColumns.from_frame(read_fcd(path)))
+        direct = _parquet_columns(_read_parquet(path))
+        assert (direct is None) == (name == "out-of-order"), name
+    assert read_fcd_columns(tmp_path / "empty-last-step.parquet").end_time_s == 2.0
+    assert read_fcd_columns(tmp_path / "empty-last-step.parquet").vehicle_names.tolist() == \
+        ["b", "a"]
+    pq.write_table(table([0.0, 1.0], ["a", "a"], [1.0, None]), tmp_path / "hole.parquet")
+    with pytest.raises(UserError, match="without a number for 'speed_mps'"):
+        read_fcd_columns(tmp_path / "hole.parquet")
+
+
+def test_roadload_fcd_on_parquet_imports_no_pandas(scenario, tmp_path):
+    """The Parquet path of ``roadload fcd`` (reading, replay, reports) runs without
+    pandas, whose import costs a quarter of the command on a city (issue 14)."""
+    d, _ = scenario
+    code = textwrap.dedent(f"""
+        import sys
+        from roadload.cli.main import main
+        rc = main(["-q", "fcd", {str(d / "plain.parquet")!r}, "--net",
+                   {str(d / "hill.net.xml")!r}, "--routes", {str(d / "hill.rou.xml")!r},
+                   "--out", {str(tmp_path / "out")!r}])
+        print(rc, "pandas" in sys.modules)
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split()[-2:] == ["0", "False"]
+    assert (tmp_path / "out" / "vehicles.csv").is_file()

@@ -62,7 +62,7 @@ def route_ids(files) -> dict:
 
 def main(options) -> int:
     from roadload.io.net import cached_lane_index
-    from roadload.sim.fcd import read_fcd, replay
+    from roadload.sim.fcd import read_fcd_columns, replay
     from roadload.sim.runner import VTypeCatalog
     from roadload.io.surfaces import edge_rolling_factors
     from roadload.cli.run import write_book_reports
@@ -79,7 +79,7 @@ def main(options) -> int:
         raise UserError(f"--step-length must be positive, got {options.step_length}")
     catalog = VTypeCatalog(vfiles + rfiles, comma_list(options.exclude_vtypes))
     catalog.check()
-    df = read_fcd(options.fcd_file)
+    fcd = read_fcd_columns(options.fcd_file)
     # read once for the lanes and the surfaces, or from the cache (keyed by content)
     lanes, surfaces = cached_lane_index(options.net)
     use_surfaces = not (options.no_surfaces or options.sumo_compat)
@@ -91,14 +91,14 @@ def main(options) -> int:
     routes = route_ids(rfiles) if rfiles else None
     if routes is not None:  # flows: vehicles are named <flow id>.<n>
         flows = {k[1]: v for k, v in routes.items() if isinstance(k, tuple)}
-        for vid in df["vehicle_id"].unique():
+        for vid in fcd.vehicle_names:
             head = vid.rsplit(".", 1)[0]
             if vid not in routes and head in flows:
                 routes[vid] = flows[head]
     out = Path(options.out) if options.out else Path("roadload-out") / Path(
         options.fcd_file).name.split(".")[0]
     check_destination(out, marker="summary.json")  # before the replay, not after it
-    res = replay(df, lanes, catalog, dt_s=options.step_length, settings=settings,
+    res = replay(fcd, lanes, catalog, dt_s=options.step_length, settings=settings,
                  wind_speed_mps=options.wind_speed_mps, wind_from_deg=options.wind_from_deg,
                  grade_source=options.grade_source, rolling_factor=factors, trace=trace,
                  route_of=routes)

@@ -39,7 +39,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from roadload.physics.constants import DEFAULT_SETTINGS, ModelSettings
 from roadload.errors import UserError
@@ -71,7 +70,9 @@ _XML_ATTRS = ("id", "type", "speed", "acceleration", "lane", "pos", "angle", "sl
 JUMP_SLACK_M = 5.0
 
 
-def _read_xml(path: Path) -> pd.DataFrame:
+def _read_xml(path: Path):
+    import pandas as pd
+
     cols = {a: [] for a in _XML_ATTRS}
     times = []
     last = None
@@ -98,8 +99,26 @@ def _read_xml(path: Path) -> pd.DataFrame:
     return df
 
 
-def _categorical_text(col: pd.Series, missing_as: str) -> pd.Series:
+def _read_parquet(path: Path):
+    """The model's columns of a Parquet FCD as a :class:`pyarrow.Table`: only the columns
+    the model reads (SUMO also writes z, edge, ...), the text columns as dictionaries (no
+    Python string a row). Through :class:`pyarrow.parquet.ParquetFile`: ``read_table``
+    goes through ``pyarrow.dataset``, whose first use costs 0.25 s."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    schema = pq.read_schema(path)
+    columns = [c for c in schema.names if c in VARIABLE_MAP]
+    text = [c for c in columns if VARIABLE_MAP[c] in _TEXT
+            and (pa.types.is_string(schema.field(c).type)
+                 or pa.types.is_large_string(schema.field(c).type))]
+    return pq.ParquetFile(path, read_dictionary=text).read(columns=columns)
+
+
+def _categorical_text(col, missing_as: str):
     """A text column as a categorical of str, a missing value as ``missing_as``."""
+    import pandas as pd
+
     if not isinstance(col.dtype, pd.CategoricalDtype):
         if missing_as == "":
             col = col.fillna("")
@@ -111,7 +130,7 @@ def _categorical_text(col: pd.Series, missing_as: str) -> pd.Series:
     return col
 
 
-def read_fcd(path) -> pd.DataFrame:
+def read_fcd(path):
     """Read SUMO FCD (XML, Parquet or CSV) into the standard columns.
 
     Returns
@@ -127,23 +146,15 @@ def read_fcd(path) -> pd.DataFrame:
         A missing file, a format it cannot read, or a missing required column (the
         message names the SUMO option that adds it).
     """
+    import pandas as pd
+
     path = Path(path)
     if not path.is_file():
         raise UserError(f"FCD file not found: {path}")
     name = path.name.lower()
     try:
         if name.endswith(".parquet"):
-            import pyarrow as pa
-            import pyarrow.parquet as pq
-
-            # only the columns the model reads (SUMO also writes z, edge, ...); the text
-            # columns as dictionaries (pandas categoricals: no Python string a row)
-            schema = pq.read_schema(path)
-            columns = [c for c in schema.names if c in VARIABLE_MAP]
-            text = [c for c in columns if VARIABLE_MAP[c] in _TEXT
-                    and (pa.types.is_string(schema.field(c).type)
-                         or pa.types.is_large_string(schema.field(c).type))]
-            raw = pq.read_table(path, columns=columns, read_dictionary=text).to_pandas()
+            raw = _read_parquet(path).to_pandas()
         elif name.endswith((".csv", ".csv.gz")):
             raw = pd.read_csv(path, sep=None, engine="python")
         else:
@@ -170,7 +181,7 @@ def read_fcd(path) -> pd.DataFrame:
     present = df["vehicle_id"].notna()
     if not present.all():  # (the selections above made ``df`` a frame of its own)
         df = df[present].copy()
-    for c in ("time_s", "speed_mps", "accel_mps2", "pos_m"):
+    for c in _REQUIRED_NUMBERS:
         if df[c].isna().any():
             raise UserError(f"the FCD has a row without a number for '{c}'", where=str(path))
     for c, missing_as in (("vehicle_id", "nan"), ("vtype", "nan"), ("lane_id", "")):
@@ -181,6 +192,188 @@ def read_fcd(path) -> pd.DataFrame:
     df = df.reset_index(drop=True)
     df.attrs["end_time_s"] = end_time
     return df
+
+
+_REQUIRED_NUMBERS = ("time_s", "speed_mps", "accel_mps2", "pos_m")
+
+
+@dataclass
+class FcdColumns:
+    """FCD rows as arrays, what :func:`replay` reads: one entry a row, rows in time order.
+
+    The numbers are float64 in SI units (angles in degrees), the optional ones None when
+    the FCD lacks them. Each text column is a code a row (int64) and its distinct values
+    (``*_names``, object arrays of str), numbered in the order of first appearance (as
+    :func:`pandas.factorize` numbers them).
+    """
+
+    time_s: np.ndarray        # [s]
+    speed_mps: np.ndarray     # [m/s]
+    accel_mps2: np.ndarray    # [m/s²]
+    pos_m: np.ndarray         # lane position [m]
+    vehicle_code: np.ndarray
+    vehicle_names: np.ndarray
+    vtype_code: np.ndarray
+    vtype_names: np.ndarray
+    lane_code: np.ndarray
+    lane_names: np.ndarray
+    angle_deg: np.ndarray | None = None   # heading [deg]
+    slope_deg: np.ndarray | None = None   # [deg]
+    x_m: np.ndarray | None = None
+    y_m: np.ndarray | None = None
+    end_time_s: float | None = None       # the FCD's last time step [s]
+
+    def __len__(self) -> int:
+        return len(self.time_s)
+
+    @classmethod
+    def from_frame(cls, df) -> "FcdColumns":
+        """From a frame in the standard columns (:func:`read_fcd`)."""
+        import pandas as pd
+
+        def numbers(c):
+            return df[c].to_numpy(dtype=float) if c in df.columns else None
+
+        def codes(c, **kw):
+            code, names = pd.factorize(df[c], sort=False, **kw)
+            return code.astype(np.int64, copy=False), np.asarray(names, dtype=object)
+
+        vehicle, vehicle_names = codes("vehicle_id")
+        vtype, vtype_names = codes("vtype", use_na_sentinel=False)
+        lane, lane_names = codes("lane_id", use_na_sentinel=False)
+        return cls(numbers("time_s"), numbers("speed_mps"), numbers("accel_mps2"),
+                   numbers("pos_m"), vehicle, vehicle_names, vtype, vtype_names, lane,
+                   lane_names, numbers("angle_deg"), numbers("slope_deg"), numbers("x_m"),
+                   numbers("y_m"), df.attrs.get("end_time_s"))
+
+
+def read_fcd_columns(path) -> FcdColumns:
+    """Read SUMO FCD as :class:`FcdColumns`: the rows of :func:`read_fcd`, as arrays.
+
+    A Parquet file as SUMO writes it (numbers, text as dictionaries, rows in time order)
+    is read into the arrays directly, without pandas (the codes are the dictionaries'
+    indices, renumbered); any other file, and a Parquet file that is not like that, is
+    read by :func:`read_fcd`, with its checks and messages.
+    """
+    path = Path(path)
+    if path.name.lower().endswith(".parquet") and path.is_file():
+        try:
+            cols = _parquet_columns(_read_parquet(path))
+        except Exception:  # read_fcd reads it again and says what is wrong
+            cols = None
+        if cols is not None:
+            return cols
+    return FcdColumns.from_frame(read_fcd(path))
+
+
+def _arrow_numbers(arr) -> np.ndarray | None:
+    """A fixed-width numeric Arrow array as a NumPy view of its values buffer (None for
+    another type). Not ``Array.to_numpy``: pyarrow imports pandas there (0.3 s). Missing
+    values are not marked (see :func:`_arrow_valid`)."""
+    import pyarrow as pa
+
+    t = arr.type
+    if pa.types.is_floating(t) and t.bit_width in (32, 64):
+        kind = "f"
+    elif pa.types.is_signed_integer(t):
+        kind = "i"
+    elif pa.types.is_unsigned_integer(t):
+        kind = "u"
+    else:
+        return None
+    dtype = np.dtype(f"<{kind}{t.bit_width // 8}")
+    return np.frombuffer(arr.buffers()[1], dtype=dtype, count=len(arr) + arr.offset)[arr.offset:]
+
+
+def _arrow_valid(arr) -> np.ndarray:
+    """Which entries of an Arrow array have a value (bool)."""
+    bitmap = arr.buffers()[0]
+    if arr.null_count == 0 or bitmap is None:
+        return np.ones(len(arr), dtype=bool)
+    bits = np.unpackbits(np.frombuffer(bitmap, dtype=np.uint8), bitorder="little")
+    return bits[arr.offset:arr.offset + len(arr)].astype(bool)
+
+
+def _chunked(col, fn) -> np.ndarray:
+    """``fn`` over a chunked Arrow column's chunks, concatenated."""
+    parts = [fn(c) for c in col.chunks]
+    return np.concatenate(parts) if parts else np.zeros(0)
+
+
+def _dictionary_codes(col, keep, rows):
+    """A dictionary column's rows as codes (int64) in the order of first appearance, and
+    the distinct values; None when the column is not text in dictionaries or has a
+    missing value in ``keep``'s rows (None: all rows). ``rows``: ``arange`` of the rows
+    kept."""
+    import pyarrow as pa
+
+    if not (pa.types.is_dictionary(col.type) and (pa.types.is_string(col.type.value_type)
+                                                  or pa.types.is_large_string(
+                                                      col.type.value_type))):
+        return None
+    col = col.unify_dictionaries()
+    if col.num_chunks == 0:
+        return None
+    idx = _chunked(col, lambda c: _arrow_numbers(c.indices))
+    if col.null_count:
+        valid = _chunked(col, lambda c: _arrow_valid(c.indices))
+        if keep is None or not valid[keep].all():
+            return None
+    if keep is not None:
+        idx = idx[keep]
+    names = np.asarray(col.chunk(0).dictionary.to_pylist(), dtype=object)
+    n = idx.size
+    first = np.full(len(names), n, dtype=np.int64)
+    np.minimum.at(first, idx, rows)
+    used = np.flatnonzero(first < n)
+    used = used[np.argsort(first[used], kind="stable")]
+    rank = np.full(len(names), -1, dtype=np.int64)
+    rank[used] = np.arange(used.size)
+    return rank[idx], names[used]
+
+
+def _parquet_columns(table) -> FcdColumns | None:
+    """:class:`FcdColumns` from a Parquet FCD's table (:func:`_read_parquet`); None when
+    the table is not as SUMO writes it (:func:`read_fcd` then reads the file)."""
+    import pyarrow as pa
+
+    std = {}
+    for c in table.column_names:
+        if VARIABLE_MAP[c] in std:  # two source columns for one name
+            return None
+        std[VARIABLE_MAP[c]] = table.column(c)
+    if table.num_rows == 0 or any(c not in std for c in REQUIRED):
+        return None
+    vid = std["vehicle_id"]
+    keep = None
+    if vid.null_count:  # SUMO's empty last time step: a row without a vehicle
+        keep = _chunked(vid, _arrow_valid)
+    numbers = {}
+    for c in _NUMERIC:
+        if c not in std:
+            continue
+        col = std[c]
+        if any(_arrow_numbers(ch) is None for ch in col.chunks):
+            return None
+        a = _chunked(col, _arrow_numbers).astype(np.float64)
+        if col.null_count:
+            a[~_chunked(col, _arrow_valid)] = np.nan
+        if c == "time_s":
+            end_time = float(np.nanmax(a)) if not np.isnan(a).all() else None
+        numbers[c] = a[keep] if keep is not None else a
+    if any(np.isnan(numbers[c]).any() for c in _REQUIRED_NUMBERS):
+        return None
+    t = numbers["time_s"]
+    if t.size == 0 or not (t[1:] >= t[:-1]).all():
+        return None
+    rows = np.arange(t.size)
+    text = {c: _dictionary_codes(std[c], keep, rows) for c in _TEXT}
+    if any(v is None for v in text.values()):
+        return None
+    return FcdColumns(t, numbers["speed_mps"], numbers["accel_mps2"], numbers["pos_m"],
+                      *text["vehicle_id"], *text["vtype"], *text["lane_id"],
+                      numbers.get("angle_deg"), numbers.get("slope_deg"), numbers.get("x_m"),
+                      numbers.get("y_m"), end_time)
 
 
 def step_length(times: np.ndarray) -> float:
@@ -208,34 +401,35 @@ class FcdResult:
     teleports: int
 
 
-def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None, kernels=None):
+def row_flags(data, dt_s: float, code: np.ndarray | None = None, kernels=None):
     """Per row: first row of its vehicle, teleport (gap or jump), counted.
 
-    ``code``: the rows' vehicle codes (``pd.factorize(df["vehicle_id"])``) when known.
-    ``kernels``: the compiled loops (:func:`roadload.physics.aot.load`), for rows in time
-    order (what :func:`read_fcd` returns): one pass of
-    :func:`roadload.physics.kernel.fcd_row_flags` instead of the array operations on the
-    rows sorted by vehicle, with the same flags.
+    ``data``: :class:`FcdColumns`, or a frame in the standard columns (:func:`read_fcd`;
+    rows in any order). ``code``: the rows' vehicle codes when known (by default
+    ``data.vehicle_code``). ``kernels``: the compiled loops
+    (:func:`roadload.physics.aot.load`), for rows in time order (what :func:`read_fcd`
+    returns): one pass of :func:`roadload.physics.kernel.fcd_row_flags` instead of the
+    array operations on the rows sorted by vehicle, with the same flags.
 
     Returns
     -------
     first, teleport, counted : numpy.ndarray of bool
     """
-    n = len(df)
+    cols = data if isinstance(data, FcdColumns) else FcdColumns.from_frame(data)
     if code is None:
-        code, _ = pd.factorize(df["vehicle_id"], sort=False)
-    t = df["time_s"].to_numpy()
+        code = cols.vehicle_code
+    n = len(cols)
+    t = cols.time_s
     in_time_order = bool(n) and bool((t[1:] >= t[:-1]).all())
-    have_xy = "x_m" in df.columns and "y_m" in df.columns
+    have_xy = cols.x_m is not None and cols.y_m is not None
     if kernels is not None and in_time_order and code.min() >= 0:
         first, tele = np.empty(n, bool), np.empty(n, bool)
         none = np.zeros(0)
-        x, y = ((df["x_m"].to_numpy(dtype=float), df["y_m"].to_numpy(dtype=float)) if have_xy
-                else (none, none))
+        x, y = (cols.x_m, cols.y_m) if have_xy else (none, none)
         kernels.fcd_row_flags(
             np.ascontiguousarray(code, dtype=np.int64), np.ascontiguousarray(t, dtype=float),
-            x, y, df["speed_mps"].to_numpy(dtype=float), df["accel_mps2"].to_numpy(dtype=float),
-            have_xy, float(dt_s), JUMP_SLACK_M, int(code.max()) + 1, first, tele)
+            x, y, cols.speed_mps, cols.accel_mps2, have_xy, float(dt_s), JUMP_SLACK_M,
+            int(code.max()) + 1, first, tele)
         return first, tele, ~first & ~tele
     if in_time_order:  # a stable sort by vehicle is lexsort's order, in a tenth of the time
         order = np.argsort(code, kind="stable")
@@ -247,9 +441,8 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None, ker
     gap_o = ~first_o & (t_o - prev_t > 1.5 * dt_s)
     jump_o = np.zeros(n, dtype=bool)
     if have_xy and n:
-        x, y = df["x_m"].to_numpy()[order], df["y_m"].to_numpy()[order]
-        v = df["speed_mps"].to_numpy()[order]
-        a = df["accel_mps2"].to_numpy()[order]
+        x, y = cols.x_m[order], cols.y_m[order]
+        v, a = cols.speed_mps[order], cols.accel_mps2[order]
         disp = np.hypot(np.r_[0.0, np.diff(x)], np.r_[0.0, np.diff(y)])
         vmax = np.maximum(v, v - a * dt_s)
         jump_o = ~first_o & ~gap_o & (disp > vmax * dt_s * 1.05 + JUMP_SLACK_M)
@@ -260,17 +453,23 @@ def row_flags(df: pd.DataFrame, dt_s: float, code: np.ndarray | None = None, ker
     return first, tele, ~first & ~tele
 
 
-def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
+def _bounds(rows: np.ndarray, starts: np.ndarray, ends: np.ndarray):
+    """Where each time step's rows begin and end in ``rows`` (sorted row numbers)."""
+    return np.searchsorted(rows, starts), np.searchsorted(rows, ends)
+
+
+def replay(data, lanes, vtype_params, *, dt_s: float | None = None,
            settings: ModelSettings = DEFAULT_SETTINGS, wind_speed_mps: float = 0.0,
            wind_from_deg: float = 0.0, grade_source: str = "lanes", rolling_factor=None,
            trace=(), route_of=None, exact_climb: bool | None = None,
            compiled: bool = True) -> FcdResult:
-    """Run the road-load model over FCD rows (from :func:`read_fcd`).
+    """Run the road-load model over FCD rows.
 
     Parameters
     ----------
-    df : pandas.DataFrame
-        FCD rows in the standard columns, sorted by time.
+    data : FcdColumns or pandas.DataFrame
+        FCD rows (:func:`read_fcd_columns`, or :func:`read_fcd`'s frame in the standard
+        columns), sorted by time.
     lanes : roadload.elevation.lane_index.LaneIndex
         The network the FCD was recorded on.
     vtype_params : callable
@@ -289,37 +488,34 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
         runs; default) or with the NumPy step
         (:meth:`~roadload.sim.book.EnergyBook.account`); the two give the same reports.
     """
-    if grade_source == "sumo" and "slope_deg" not in df.columns:
+    cols = data if isinstance(data, FcdColumns) else FcdColumns.from_frame(data)
+    if grade_source == "sumo" and cols.slope_deg is None:
         raise UserError("--grade-source sumo needs the FCD's 'slope' attribute")
-    if wind_speed_mps > 0 and "angle_deg" not in df.columns:
+    if wind_speed_mps > 0 and cols.angle_deg is None:
         raise UserError("wind needs the FCD's 'angle' attribute (the vehicle heading)")
-    if "x_m" not in df.columns:
+    if cols.x_m is None:
         log.warning("the FCD has no x/y: teleport jumps within one step cannot be detected")
-    times = df["time_s"].to_numpy()
-    dt = float(dt_s) if dt_s else step_length(times)
+    times = cols.time_s
+    n = len(cols)
+    starts = np.flatnonzero(np.r_[True, times[1:] != times[:-1]]) if n else np.zeros(0, int)
+    ends = np.r_[starts[1:], n]
+    dt = float(dt_s) if dt_s else step_length(times[starts])  # (the distinct times)
     book = EnergyBook(lanes, vtype_params, dt, settings=settings,
                       wind_speed_mps=wind_speed_mps, wind_from_deg=wind_from_deg,
                       grade_source=grade_source, rolling_factor=rolling_factor, trace=trace,
                       exact_climb=exact_climb)
-    n = len(df)
     if n == 0:
         return FcdResult(book, "complete", 0.0, dt, 0, 0)
     compiled = compiled and book.load_compiled()
-    code, uniq = pd.factorize(df["vehicle_id"], sort=False)
-    first, tele, counted = row_flags(df, dt, code, book._kernels if compiled else None)
-    ids = np.asarray(uniq, dtype=object)
+    code, ids = cols.vehicle_code, cols.vehicle_names
+    first, tele, counted = row_flags(cols, dt, code, book._kernels if compiled else None)
     # lanes and vTypes as a code per row and their few distinct values: no Python
     # object and no dictionary lookup per row
-    lane_of_row, lane_uniq = pd.factorize(df["lane_id"], sort=False, use_na_sentinel=False)
-    lane_names = np.asarray(lane_uniq, dtype=object)
+    lane_of_row, lane_names = cols.lane_code, cols.lane_names
     lane_code = book.lane_codes(list(lane_names))[lane_of_row]
-    speed = df["speed_mps"].to_numpy()
-    accel = df["accel_mps2"].to_numpy()
-    pos = df["pos_m"].to_numpy()
-    angle = df["angle_deg"].to_numpy() if "angle_deg" in df.columns else None
-    slope = df["slope_deg"].to_numpy() if "slope_deg" in df.columns else None
-    vtype_of_row, vtype_uniq = pd.factorize(df["vtype"], sort=False, use_na_sentinel=False)
-    vtype_names = np.asarray(vtype_uniq, dtype=object)
+    speed, accel, pos = cols.speed_mps, cols.accel_mps2, cols.pos_m
+    angle, slope = cols.angle_deg, cols.slope_deg
+    vtype_of_row, vtype_names = cols.vtype_code, cols.vtype_names
     # per vehicle: last time, OD
     last_row = np.zeros(len(ids), dtype=np.int64)
     last_row[code] = np.arange(n)                       # rows are time-sorted: last wins
@@ -332,7 +528,7 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
         routes = [f"{edge_of[i]}->{edge_of[k + i]}" for i in range(k)]
     else:
         routes = [route_of.get(v, f"{edge_of[i]}->{edge_of[k + i]}") for i, v in enumerate(ids)]
-    t_end = max(float(times[-1]), float(df.attrs.get("end_time_s") or times[-1]))
+    t_end = max(float(times[-1]), float(cols.end_time_s or times[-1]))
     arrival_t = times[last_row] + dt
     leaving = arrival_t <= t_end + 1e-9
     # vehicles that arrive at each time
@@ -342,44 +538,55 @@ def replay(df: pd.DataFrame, lanes, vtype_params, *, dt_s: float | None = None,
     slot_of_code = np.full(len(ids), -1, dtype=np.int64)
     trace_set = set(trace)
     is_traced = np.array([v in trace_set for v in ids], dtype=bool) if trace_set else None
-    starts = np.flatnonzero(np.r_[True, times[1:] != times[:-1]])
-    ends = np.r_[starts[1:], n]
+    # each step's counted, teleport and first rows: slices of these (no per-row arrays
+    # beyond them: a column gathered for all rows at once would cost 10 MB of fresh
+    # memory each, more than the small gathers of each step)
+    c_rows = np.flatnonzero(counted)
+    c_from, c_to = _bounds(c_rows, starts, ends)
+    t_rows = np.flatnonzero(tele)
+    t_from, t_to = _bounds(t_rows, starts, ends)
+    f_rows = np.flatnonzero(first)
+    f_from, f_to = _bounds(f_rows, starts, ends)
     n_tele = 0
-    for s, e in zip(starts, ends):
-        t = float(times[s])
+    for j in range(len(starts)):
+        t = float(times[starts[j]])
         book.time_s = t
         gone = arrive_at.pop(round(t, 6), None)
         if gone:
             book.close([ids[i] for i in gone], t, "arrived")
             slot_of_code[gone] = -1
-        rows = np.arange(s, e)
-        vc = code[rows]
-        tp = rows[tele[rows] & (slot_of_code[vc] >= 0)]
-        if tp.size:
-            np.add.at(book.table.teleports, slot_of_code[code[tp]], 1)
-            n_tele += int(tp.size)
-            # back on the road: the next step's climb starts here (as in the listener)
-            book.seen_at(slot_of_code[code[tp]], lane_code[tp], pos[tp])
-        cr = rows[counted[rows]]
-        cr = cr[slot_of_code[code[cr]] >= 0]
-        if cr.size:
-            slots = slot_of_code[code[cr]]
-            mask = is_traced[code[cr]] if is_traced is not None else None
-            kw = dict(angle_deg=None if angle is None else angle[cr],
-                      slope_deg=None if slope is None else slope[cr],
-                      ids=list(ids[code[cr]]) if mask is not None else None,
-                      lane_ids=list(lane_names[lane_of_row[cr]]) if mask is not None
-                      else None)
-            if compiled:
-                book.account_compiled(t, slots, book.slot_types[slots], speed[cr],
-                                      accel[cr], lane_code[cr], pos[cr],
-                                      trace_idx=None if mask is None else np.flatnonzero(mask),
-                                      **kw)
-            else:
-                book.account(t, slots, book.gather(slots), speed[cr], accel[cr],
-                             lane_code[cr], pos[cr], trace_mask=mask, **kw)
-        fr = rows[first[rows]]
-        if fr.size:
+        if t_to[j] > t_from[j]:
+            tp = t_rows[t_from[j]:t_to[j]]
+            tp = tp[slot_of_code[code[tp]] >= 0]
+            if tp.size:
+                np.add.at(book.table.teleports, slot_of_code[code[tp]], 1)
+                n_tele += int(tp.size)
+                # back on the road: the next step's climb starts here (as in the listener)
+                book.seen_at(slot_of_code[code[tp]], lane_code[tp], pos[tp])
+        if c_to[j] > c_from[j]:
+            cr = c_rows[c_from[j]:c_to[j]]
+            vc = code[cr]
+            slots = slot_of_code[vc]
+            if slots.min() < 0:  # rows of vehicles without a slot (vTypes not modelled)
+                ok = slots >= 0
+                cr, vc, slots = cr[ok], vc[ok], slots[ok]
+            if slots.size:
+                mask = is_traced[vc] if is_traced is not None else None
+                kw = dict(angle_deg=None if angle is None else angle[cr],
+                          slope_deg=None if slope is None else slope[cr],
+                          ids=list(ids[vc]) if mask is not None else None,
+                          lane_ids=list(lane_names[lane_of_row[cr]]) if mask is not None
+                          else None)
+                if compiled:
+                    book.account_compiled(
+                        t, slots, book.slot_types[slots], speed[cr], accel[cr],
+                        lane_code[cr], pos[cr],
+                        trace_idx=None if mask is None else np.flatnonzero(mask), **kw)
+                else:
+                    book.account(t, slots, book.gather(slots), speed[cr], accel[cr],
+                                 lane_code[cr], pos[cr], trace_mask=mask, **kw)
+        if f_to[j] > f_from[j]:
+            fr = f_rows[f_from[j]:f_to[j]]
             vcodes = code[fr]
             vids = [ids[i] for i in vcodes]
             book.depart(vids, list(vtype_names[vtype_of_row[fr]]), [routes[i] for i in vcodes],
