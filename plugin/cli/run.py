@@ -165,9 +165,9 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
     from roadload.io import reports
 
     meta, totals = book.vehicle_totals()
-    vehicles = reports.vehicle_frame(meta, totals, book.edge_ids, end_time_s,
+    vehicles = reports.vehicle_table(meta, totals, book.edge_ids, end_time_s,
                                      book.mmpevem_vtypes)
-    edges = reports.edge_frame(book.edges, book.edge_ids)
+    edges = reports.edge_table(book.edges, book.edge_ids)
     traces = reports.trace_frame(book.traces()) if book.trace_ids else None
     s = book.settings
     info = {}

@@ -19,13 +19,13 @@ routers accept the values as they are (see docs/plugin.md on negative weights).
 
 from __future__ import annotations
 
+import csv
 import json
 import logging
+import os
 from pathlib import Path
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
-import pandas as pd
 
 from roadload.physics.battery import J_PER_WH
 from roadload.io.outputs import staged_dir
@@ -57,78 +57,177 @@ ROUTE_STATS = ("battery_wh", "wh_per_km", "distance_m", "travel_time_s", "tracti
                "regen_wh", "aux_wh", "roll_wh", "grade_wh", "aero_wh", "inertia_wh",
                "soc_end")
 
-
-def vehicle_frame(meta: list[dict], totals: dict, edge_ids, end_time_s: float,
-                  mmpevem_vtypes=()) -> pd.DataFrame:
-    """One row per vehicle, SI units with suffixes, energies in Wh; with ``mmpevem_vtypes``
-    (the run's MMPEVEM vType ids) also :data:`DRIVETRAIN_COLUMNS`, empty (NaN) for the
-    vehicles of the other vTypes."""
-    columns = list(VEHICLE_COLUMNS) + (list(DRIVETRAIN_COLUMNS) if mmpevem_vtypes else [])
-    if not meta:
-        return pd.DataFrame(columns=columns)
-    df = pd.DataFrame(meta)
-    for name in ("battery", "traction", "regen", "aux", "friction_brake", "wheel", "roll",
-                 "grade", "aero", "inertia"):
-        df[f"{name}_wh"] = totals[f"{name}_j"] / J_PER_WH
-    df["distance_m"] = totals["distance_m"]
-    df["driving_s"] = totals["driving_s"]
-    until = df["arrival_s"].where(df["status"] != "running", end_time_s)
-    df["travel_time_s"] = until - df["depart_s"]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        df["wh_per_km"] = np.where(df["distance_m"] > 0,
-                                   df["battery_wh"] / (df["distance_m"] / 1000.0), np.nan)
-    df["initial_charge_wh"] = totals["initial_charge_wh"]
-    df["charge_end_wh"] = totals["charge_wh"]
-    df["soc_end"] = totals["charge_wh"] / totals["capacity_wh"]
-    for name in ("steps", "slip_steps", "teleports"):
-        df[name] = totals[name]
-    df["depleted"] = totals["depleted"].astype(bool)
-    df["depleted_time_s"] = totals["depleted_time_s"]
-    codes = totals["depleted_edge"]
-    df["depleted_edge"] = [edge_ids[c] if c >= 0 else "" for c in codes]
-    df["depleted_pos_m"] = totals["depleted_pos_m"]
-    if mmpevem_vtypes:
-        mine = df["vtype"].isin(list(mmpevem_vtypes)).to_numpy()
-        for name in DRIVETRAIN_COLUMNS:
-            if name.endswith("_wh"):
-                value = totals[name[:-3] + "_j"] / J_PER_WH
-            else:
-                value = totals[name].astype(float)
-            df[name] = np.where(mine, value, np.nan)
-    return df[columns].sort_values("vehicle_id", kind="stable").reset_index(drop=True)
-
-
 #: Added to :data:`ROUTE_STATS` when the vehicles have :data:`DRIVETRAIN_COLUMNS` (the
 #: means over a route's MMPEVEM vehicles).
 DRIVETRAIN_ROUTE_STATS = ("friction_brake_wh", "motor_loss_wh", "gear_loss_wh",
                           "battery_loss_wh", "traction_deficit_wh")
 
-
-def route_frame(vehicles: pd.DataFrame) -> pd.DataFrame:
-    """Per route: vehicle count, mean and standard deviation of :data:`ROUTE_STATS` (and
-    of :data:`DRIVETRAIN_ROUTE_STATS` in a run with MMPEVEM vehicles)."""
-    stats = ROUTE_STATS + (DRIVETRAIN_ROUTE_STATS if "motor_loss_wh" in vehicles.columns else ())
-    cols = ["route", "vehicles"] + [f"{c}_{s}" for c in stats for s in ("mean", "std")]
-    if vehicles.empty:
-        return pd.DataFrame(columns=cols + ["depleted"])
-    g = vehicles.groupby("route", sort=True)
-    out = pd.DataFrame({"vehicles": g.size()})
-    for c in stats:
-        out[f"{c}_mean"] = g[c].mean()
-        out[f"{c}_std"] = g[c].std(ddof=1)
-    out["depleted"] = g["depleted"].sum().astype(int)
-    return out.reset_index()[cols + ["depleted"]]
+# A report table is a dict of equally long NumPy columns, in the report's column order
+# (text as object arrays of str). The reports are built and written without pandas:
+# importing it costs 0.25-0.3 s, the tenth of a `roadload fcd`. :func:`vehicle_frame`
+# and :func:`trace_frame` give pandas frames to the callers that want them.
 
 
-def edge_frame(edges, edge_ids) -> pd.DataFrame:
-    """Per edge that was driven on: traversals, energy per traversal, Wh/km."""
-    used = np.flatnonzero((edges.traversals > 0) | (edges.distance_m > 0))
-    ids = [edge_ids[i] for i in used]
-    trav = edges.traversals[used]
+def _length(table: dict) -> int:
+    return len(next(iter(table.values()))) if table else 0
+
+
+def _take(table: dict, rows) -> dict:
+    return {k: v[rows] for k, v in table.items()}
+
+
+def _text(values) -> np.ndarray:
+    """Strings as an object array (never NumPy's fixed-width text)."""
+    values = list(values)
+    out = np.empty(len(values), dtype=object)
+    out[:] = values
+    return out
+
+
+def vehicle_table(meta: list[dict], totals: dict, edge_ids, end_time_s: float,
+                  mmpevem_vtypes=()) -> dict:
+    """One row per vehicle, sorted by id: SI units with suffixes, energies in Wh; with
+    ``mmpevem_vtypes`` (the run's MMPEVEM vType ids) also :data:`DRIVETRAIN_COLUMNS`,
+    empty (NaN) for the vehicles of the other vTypes. A report table (column name ->
+    array, in the order of :data:`VEHICLE_COLUMNS`)."""
+    columns = list(VEHICLE_COLUMNS) + (list(DRIVETRAIN_COLUMNS) if mmpevem_vtypes else [])
+    n = len(meta)
+    if not n:
+        return {c: np.zeros(0, dtype=object) for c in columns}
+    t = {}
+    for c in ("vehicle_id", "vtype", "route", "status"):
+        t[c] = _text([m[c] for m in meta])
+    for c in ("depart_s", "arrival_s"):
+        t[c] = np.array([m[c] for m in meta], dtype=float)
+    for name in ("battery", "traction", "regen", "aux", "friction_brake", "wheel", "roll",
+                 "grade", "aero", "inertia"):
+        t[f"{name}_wh"] = totals[f"{name}_j"] / J_PER_WH
+    t["distance_m"] = totals["distance_m"]
+    t["driving_s"] = totals["driving_s"]
+    until = np.where(t["status"] != "running", t["arrival_s"], end_time_s)
+    t["travel_time_s"] = until - t["depart_s"]
     with np.errstate(divide="ignore", invalid="ignore"):
-        df = pd.DataFrame({
+        t["wh_per_km"] = np.where(t["distance_m"] > 0,
+                                  t["battery_wh"] / (t["distance_m"] / 1000.0), np.nan)
+    t["initial_charge_wh"] = totals["initial_charge_wh"]
+    t["charge_end_wh"] = totals["charge_wh"]
+    t["soc_end"] = totals["charge_wh"] / totals["capacity_wh"]
+    for name in ("steps", "slip_steps", "teleports"):
+        t[name] = totals[name]
+    t["depleted"] = totals["depleted"].astype(bool)
+    t["depleted_time_s"] = totals["depleted_time_s"]
+    t["depleted_edge"] = _text(edge_ids[c] if c >= 0 else "" for c in totals["depleted_edge"])
+    t["depleted_pos_m"] = totals["depleted_pos_m"]
+    if mmpevem_vtypes:
+        mine = np.isin(t["vtype"], list(mmpevem_vtypes))
+        for name in DRIVETRAIN_COLUMNS:
+            if name.endswith("_wh"):
+                value = totals[name[:-3] + "_j"] / J_PER_WH
+            else:
+                value = totals[name].astype(float)
+            t[name] = np.where(mine, value, np.nan)
+    order = np.argsort(t["vehicle_id"], kind="stable")
+    return {c: np.asarray(t[c])[order] for c in columns}
+
+
+def vehicle_frame(meta: list[dict], totals: dict, edge_ids, end_time_s: float,
+                  mmpevem_vtypes=()):
+    """:func:`vehicle_table` as a :class:`pandas.DataFrame`."""
+    import pandas as pd
+
+    table = vehicle_table(meta, totals, edge_ids, end_time_s, mmpevem_vtypes)
+    if not _length(table):
+        return pd.DataFrame(columns=list(table))
+    return pd.DataFrame(table)
+
+
+def _group_mean_std(labels: np.ndarray, n_groups: int, values: np.ndarray):
+    """Per group of rows (``labels``, 0 … ``n_groups``−1) and column of ``values`` (rows ×
+    columns): the mean and the standard deviation (ddof 1) over the non-NaN entries,
+    NaN where there are none (or one, for the deviation).
+
+    The arithmetic is pandas' ``groupby(...).mean()`` and ``.std()``, row by row in
+    the rows' order: Kahan summation for the mean, Welford's update for the variance;
+    so the routes report is what it was when pandas computed it, to the bit. The rows
+    are taken by their rank within their group (one vectorised update per rank)."""
+    k = values.shape[1]
+    total = np.zeros((n_groups, k))
+    comp = np.zeros((n_groups, k))
+    count = np.zeros((n_groups, k))
+    mean = np.zeros((n_groups, k))
+    m2 = np.zeros((n_groups, k))
+    order = np.argsort(labels, kind="stable")
+    sorted_labels = labels[order]
+    starts = np.r_[0, np.flatnonzero(sorted_labels[1:] != sorted_labels[:-1]) + 1]
+    rank = np.arange(labels.size) - np.repeat(starts, np.diff(np.r_[starts, labels.size]))
+    for r in range(int(rank.max()) + 1 if rank.size else 0):
+        rows = order[rank == r]
+        g = labels[rows]
+        v = values[rows]
+        ok = ~np.isnan(v)
+        vv = np.where(ok, v, 0.0)
+        n = count[g] + ok
+        # Kahan: y = v - c; t = s + y; c = (t - s) - y (reset where c is NaN); s = t
+        s, c = total[g], comp[g]
+        y = vv - c
+        t = s + y
+        c_new = t - s - y
+        c_new[np.isnan(c_new)] = 0.0
+        total[g] = np.where(ok, t, s)
+        comp[g] = np.where(ok, c_new, c)
+        # Welford: mean += (v - mean)/n; m2 += (v - mean_new)(v - mean_old)
+        old = mean[g]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            new = np.where(ok, old + (vv - old) / n, old)
+        m2[g] = np.where(ok, m2[g] + (vv - new) * (vv - old), m2[g])
+        mean[g] = new
+        count[g] = n
+    with np.errstate(invalid="ignore", divide="ignore"):
+        means = np.where(count > 0, total / count, np.nan)
+        stds = np.sqrt(np.where(count > 1, m2 / (count - 1), np.nan))
+    return means, stds
+
+
+def route_table(vehicles: dict) -> dict:
+    """Per route (sorted): vehicle count, mean and standard deviation of
+    :data:`ROUTE_STATS` (and of :data:`DRIVETRAIN_ROUTE_STATS` in a run with MMPEVEM
+    vehicles), and the vehicles whose battery ran out. A report table."""
+    stats = ROUTE_STATS + (DRIVETRAIN_ROUTE_STATS if "motor_loss_wh" in vehicles else ())
+    cols = ["route", "vehicles"] + [f"{c}_{s}" for c in stats for s in ("mean", "std")]
+    if not _length(vehicles):
+        return {c: np.zeros(0, dtype=object) for c in cols + ["depleted"]}
+    routes, labels = np.unique(vehicles["route"], return_inverse=True)
+    labels = labels.ravel()
+    means, stds = _group_mean_std(labels, len(routes), np.column_stack(
+        [np.asarray(vehicles[c], dtype=float) for c in stats]))
+    out = {"route": _text(routes), "vehicles": np.bincount(labels, minlength=len(routes))}
+    for j, c in enumerate(stats):
+        out[f"{c}_mean"] = means[:, j]
+        out[f"{c}_std"] = stds[:, j]
+    out["depleted"] = np.bincount(labels, weights=vehicles["depleted"].astype(np.int64),
+                                  minlength=len(routes)).astype(int)
+    return out
+
+
+def route_frame(vehicles):
+    """:func:`route_table` of a vehicles frame or table, as a :class:`pandas.DataFrame`."""
+    import pandas as pd
+
+    table = route_table({c: np.asarray(vehicles[c]) for c in vehicles})
+    if not _length(table):
+        return pd.DataFrame(columns=list(table))
+    return pd.DataFrame(table)
+
+
+def edge_table(edges, edge_ids) -> dict:
+    """Per edge that was driven on (sorted by id): traversals, energy per traversal,
+    Wh/km. A report table."""
+    used = np.flatnonzero((edges.traversals > 0) | (edges.distance_m > 0))
+    ids = _text(edge_ids[i] for i in used)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = {
             "edge_id": ids,
-            "traversals": trav,
+            "traversals": edges.traversals[used],
             "battery_wh": edges.battery_j[used] / J_PER_WH,
             "wheel_wh": edges.wheel_j[used] / J_PER_WH,
             "wh_per_traversal": edges.per_traversal_wh()[used],
@@ -137,14 +236,50 @@ def edge_frame(edges, edge_ids) -> pd.DataFrame:
             "time_s": edges.time_s[used],
             "mean_speed_mps": np.where(edges.time_s[used] > 0,
                                        edges.distance_m[used] / edges.time_s[used], np.nan),
-        })
-    return df.sort_values("edge_id", kind="stable").reset_index(drop=True)
+        }
+    return _take(t, np.argsort(ids, kind="stable"))
 
 
-def write_edgedata(path, edges_df: pd.DataFrame, begin_s: float, end_s: float,
+def _csv_strings(col: np.ndarray, float_format: str) -> list:
+    """A column's CSV fields as pandas' ``to_csv(float_format=...)`` writes them: floats
+    with ``float_format`` (NaN empty), integers and booleans as Python prints them, text
+    as it is (None and NaN empty)."""
+    if col.dtype.kind == "f":
+        return ["" if x != x else float_format % x for x in col.tolist()]
+    if col.dtype.kind in "iub":
+        return [str(x) for x in col.tolist()]
+    return ["" if x is None or (isinstance(x, float) and x != x) else str(x)
+            for x in col.tolist()]
+
+
+def write_csv(path, table: dict, float_format: str = "%.10g") -> None:
+    """A report table as CSV, as pandas' ``to_csv(index=False, float_format=...)`` writes
+    it (the csv module's minimal quoting, the platform's line ends)."""
+    with open(path, "w", encoding="utf-8", newline="") as f:
+        w = csv.writer(f, lineterminator=os.linesep)
+        w.writerow(list(table))
+        w.writerows(zip(*(_csv_strings(np.asarray(v), float_format)
+                          for v in table.values())))
+
+
+def quoteattr(text: str) -> str:
+    """An XML attribute value with its quotes, as :func:`xml.sax.saxutils.quoteattr` makes
+    it (``&``, ``<``, ``>``, newlines and tabs escaped; double quotes, or single quotes
+    around a value with double quotes and no single quote). Not imported from there:
+    ``xml.sax.saxutils`` imports ``urllib.request`` (25 ms)."""
+    text = (text.replace("&", "&amp;").replace(">", "&gt;").replace("<", "&lt;")
+            .replace("\n", "&#10;").replace("\r", "&#13;").replace("\t", "&#9;"))
+    if '"' in text:
+        if "'" in text:
+            return '"%s"' % text.replace('"', "&quot;")
+        return "'%s'" % text
+    return '"%s"' % text
+
+
+def write_edgedata(path, edges: dict, begin_s: float, end_s: float,
                    interval_id: str = "roadload") -> None:
-    """A SUMO meandata (edgeData) file with the energy per traversal as ``energy_wh``."""
-    rows = edges_df[edges_df["traversals"] > 0]
+    """A SUMO meandata (edgeData) file with the energy per traversal as ``energy_wh``
+    (``edges``: :func:`edge_table`)."""
     with open(path, "w", encoding="utf-8") as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n')
         # (no double hyphen inside an XML comment)
@@ -156,16 +291,22 @@ def write_edgedata(path, edges_df: pd.DataFrame, begin_s: float, end_s: float,
         f.write("<meandata>\n")
         f.write(f'    <interval begin="{begin_s:.2f}" end="{max(end_s, begin_s):.2f}" '
                 f'id={quoteattr(interval_id)}>\n')
-        for r in rows.itertuples(index=False):
-            tt = r.time_s / r.traversals
-            f.write(f"        <edge id={quoteattr(r.edge_id)} energy_wh=\"{r.wh_per_traversal:.6f}\" "
-                    f"wh_per_km=\"{r.wh_per_km:.4f}\" traversals=\"{r.traversals}\" "
-                    f"traveltime=\"{tt:.3f}\" sampledSeconds=\"{r.time_s:.2f}\"/>\n")
+        if _length(edges):
+            rows = np.flatnonzero(np.asarray(edges["traversals"]) > 0)
+            for eid, trav, wh, wpk, time_s in zip(
+                    *(np.asarray(edges[c])[rows].tolist() for c in (
+                        "edge_id", "traversals", "wh_per_traversal", "wh_per_km", "time_s"))):
+                tt = time_s / trav
+                f.write(f"        <edge id={quoteattr(eid)} energy_wh=\"{wh:.6f}\" "
+                        f"wh_per_km=\"{wpk:.4f}\" traversals=\"{trav}\" "
+                        f"traveltime=\"{tt:.3f}\" sampledSeconds=\"{time_s:.2f}\"/>\n")
         f.write("    </interval>\n</meandata>\n")
 
 
-def trace_frame(traces: dict, edge_of_lane=None) -> pd.DataFrame:
-    """The per-step traces as a DataFrame (one row per vehicle and step)."""
+def trace_frame(traces: dict, edge_of_lane=None):
+    """The per-step traces as a :class:`pandas.DataFrame` (one row per vehicle and step)."""
+    import pandas as pd
+
     df = pd.DataFrame(traces)
     if not df.empty:
         df.insert(2, "edge_id", [lid.rsplit("_", 1)[0] if lid else "" for lid in df["lane_id"]])
@@ -182,12 +323,13 @@ def _json_default(o):
     raise TypeError(type(o).__name__)
 
 
-def write_reports(out_dir, *, vehicles: pd.DataFrame, edges: pd.DataFrame,
-                  summary: dict, traces: pd.DataFrame | None = None,
+def write_reports(out_dir, *, vehicles: dict, edges: dict, summary: dict, traces=None,
                   begin_s: float = 0.0, end_s: float = 0.0, text_files=None,
                   figure_writer=None) -> Path:
     """Write every report into ``out_dir`` at once, through :func:`roadload.io.outputs.staged_dir`.
 
+    ``vehicles`` and ``edges`` are report tables (:func:`vehicle_table`,
+    :func:`edge_table`), ``traces`` a frame (:func:`trace_frame`) or None.
     ``out_dir`` is replaced as a whole when it is new, empty or an earlier report (it holds
     ``summary.json``); a folder of other files is refused with a :class:`UserError` and
     left as it was. Nothing is written on an error.
@@ -198,9 +340,9 @@ def write_reports(out_dir, *, vehicles: pd.DataFrame, edges: pd.DataFrame,
     ``"partial"``. ``text_files`` maps further file names to their text (SUMO's log).
     """
     with staged_dir(out_dir, marker="summary.json", flag="--out") as tmp:
-        vehicles.to_csv(tmp / "vehicles.csv", index=False, float_format="%.10g")
-        route_frame(vehicles).to_csv(tmp / "routes.csv", index=False, float_format="%.10g")
-        edges.to_csv(tmp / "edges.csv", index=False, float_format="%.10g")
+        write_csv(tmp / "vehicles.csv", vehicles)
+        write_csv(tmp / "routes.csv", route_table(vehicles))
+        write_csv(tmp / "edges.csv", edges)
         write_edgedata(tmp / "edgedata.xml", edges, begin_s, end_s)
         files = ["vehicles.csv", "routes.csv", "edges.csv", "edgedata.xml"]
         if traces is not None and not traces.empty:
@@ -223,46 +365,56 @@ def write_reports(out_dir, *, vehicles: pd.DataFrame, edges: pd.DataFrame,
     return Path(out_dir)
 
 
-def summarise(vehicles: pd.DataFrame, *, status: str, skipped: dict, depletions: list,
+def _sum(values) -> float:
+    """The sum of a column as pandas' ``Series.sum`` takes it (NaN as 0, NumPy's
+    pairwise summation)."""
+    v = np.asarray(values, dtype=float)
+    return float(np.where(np.isnan(v), 0.0, v).sum())
+
+
+def summarise(vehicles: dict, *, status: str, skipped: dict, depletions: list,
               end_time_s: float, **extra) -> dict:
-    """The run summary written to ``summary.json`` (and printed with ``--json``)."""
-    arrived = int((vehicles["status"] == "arrived").sum()) if not vehicles.empty else 0
-    removed = int((vehicles["status"] == "removed").sum()) if not vehicles.empty else 0
+    """The run summary written to ``summary.json`` (and printed with ``--json``), from the
+    vehicles' report table (:func:`vehicle_table`)."""
+    n = _length(vehicles)
+    status_of = np.asarray(vehicles["status"]) if n else np.zeros(0, dtype=object)
+    arrived = int((status_of == "arrived").sum())
+    removed = int((status_of == "removed").sum())
     out = {
         "status": status,
         "end_time_s": float(end_time_s),
-        "vehicles": int(len(vehicles)),
+        "vehicles": int(n),
         "arrived": arrived,
         "removed": removed,
-        "running": int(len(vehicles) - arrived - removed),
+        "running": int(n - arrived - removed),
         "skipped_vehicles": int(sum(s.vehicles for s in skipped.values())),
         "skipped_by_vtype": {k: {"vehicles": s.vehicles, "reason": s.reason}
                              for k, s in sorted(skipped.items())},
-        "depleted_vehicles": int(vehicles["depleted"].sum()) if not vehicles.empty else 0,
+        "depleted_vehicles": int(np.asarray(vehicles["depleted"]).sum()) if n else 0,
         "depletions": depletions,
-        "battery_wh_total": float(vehicles["battery_wh"].sum()) if not vehicles.empty else 0.0,
-        "distance_km_total": float(vehicles["distance_m"].sum() / 1000.0)
-        if not vehicles.empty else 0.0,
+        "battery_wh_total": _sum(vehicles["battery_wh"]) if n else 0.0,
+        "distance_km_total": _sum(vehicles["distance_m"]) / 1000.0 if n else 0.0,
     }
     out["wh_per_km_fleet"] = (out["battery_wh_total"] / out["distance_km_total"]
                               if out["distance_km_total"] > 0 else None)
-    if "motor_loss_wh" in vehicles.columns:
+    if "motor_loss_wh" in vehicles:
         out["drivetrain"] = drivetrain_summary(vehicles)
     out.update(extra)
     return out
 
 
-def drivetrain_summary(vehicles: pd.DataFrame) -> dict:
+def drivetrain_summary(vehicles: dict) -> dict:
     """``summary.json``'s ``drivetrain`` block of a run with MMPEVEM vehicles: their count,
     battery energy and distance, the sums of :data:`DRIVETRAIN_COLUMNS` and of their
     friction-brake energy, over the MMPEVEM vehicles. [Wh], [km], steps"""
-    ev = vehicles[vehicles["motor_loss_wh"].notna()]
-    out = {"model": "MMPEVEM", "vehicles": int(len(ev)),
-           "battery_wh_total": float(ev["battery_wh"].sum()),
-           "distance_km_total": float(ev["distance_m"].sum() / 1000.0),
-           "friction_brake_wh_total": float(ev["friction_brake_wh"].sum())}
+    mine = ~np.isnan(np.asarray(vehicles["motor_loss_wh"], dtype=float))
+    ev = {c: np.asarray(v)[mine] for c, v in vehicles.items()}
+    out = {"model": "MMPEVEM", "vehicles": int(mine.sum()),
+           "battery_wh_total": _sum(ev["battery_wh"]),
+           "distance_km_total": _sum(ev["distance_m"]) / 1000.0,
+           "friction_brake_wh_total": _sum(ev["friction_brake_wh"])}
     for name in DRIVETRAIN_COLUMNS:
-        total = ev[name].sum()
+        total = _sum(ev[name])
         out[f"{name}_total"] = float(total) if name.endswith("_wh") else int(total)
     out["vehicles_at_a_motoring_limit"] = int(
         ((ev["torque_limit_steps"] + ev["power_limit_steps"]) > 0).sum())
