@@ -134,7 +134,12 @@ class VTypeCatalog:
 
         self._vtypes = vtypes
         self.defs = {}
+        seen = set()
         for p in files:
+            key = Path(p).resolve()
+            if key in seen:  # (a file given both as vTypes and as routes: read once)
+                continue
+            seen.add(key)
             try:
                 found = vtypes.read_vtypes(p)
             except UserError as exc:
