@@ -130,9 +130,10 @@ def main(options) -> int:
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
                        backend=options.backend)
-    # the report modules (pandas) load on the other core while SUMO steps; an error of
-    # the run waits for them too (no thread left importing while the process exits)
-    imports = import_in_background("roadload.io.reports",
+    # the report modules load on the other core while SUMO steps (pandas for the traces,
+    # matplotlib for the figures); an error of the run waits for them too (no thread
+    # left importing while the process exits)
+    imports = import_in_background("roadload.io.reports", *(["pandas"] if trace else []),
                                    *(["matplotlib"] if fig_vehicle else []))
     try:
         result = run(ropts)
