@@ -300,14 +300,22 @@ def test_read_fcd_sorts_by_time_stably_and_drops_rows_without_a_vehicle(tmp_path
 
 
 def _assert_same_columns(a, b):
+    """The same rows: numbers and vehicle codes equal, the vTypes and lanes the same
+    values (their codes may number them in another order)."""
     from dataclasses import fields
 
     for f in fields(a):
         x, y = getattr(a, f.name), getattr(b, f.name)
+        if f.name in ("vtype_code", "lane_code", "vtype_names", "lane_names"):
+            continue
         if isinstance(x, np.ndarray):
             assert x.dtype == y.dtype and x.tolist() == y.tolist(), f.name
         else:
             assert x == y, f.name
+    for c in ("vtype", "lane"):
+        x = getattr(a, f"{c}_names")[getattr(a, f"{c}_code")]
+        y = getattr(b, f"{c}_names")[getattr(b, f"{c}_code")]
+        assert x.tolist() == y.tolist(), c
 
 
 def test_parquet_read_without_pandas_gives_read_fcds_rows(scenario):
@@ -320,6 +328,10 @@ def test_parquet_read_without_pandas_gives_read_fcds_rows(scenario):
     assert direct is not None  # the file as SUMO writes it takes the direct path
     _assert_same_columns(direct, FcdColumns.from_frame(read_fcd(d / "plain.parquet")))
     _assert_same_columns(read_fcd_columns(d / "plain.parquet"), direct)
+    lean = read_fcd_columns(d / "plain.parquet", skip=["angle_deg", "slope_deg"])
+    assert direct.angle_deg is not None and direct.slope_deg is not None
+    assert lean.angle_deg is None and lean.slope_deg is None
+    assert lean.speed_mps.tolist() == direct.speed_mps.tolist()
 
 
 def test_parquet_tables_off_the_direct_path_are_read_as_read_fcd_reads_them(tmp_path):

@@ -79,7 +79,10 @@ def main(options) -> int:
         raise UserError(f"--step-length must be positive, got {options.step_length}")
     catalog = VTypeCatalog(vfiles + rfiles, comma_list(options.exclude_vtypes))
     catalog.check()
-    fcd = read_fcd_columns(options.fcd_file)
+    # the heading only for wind, the slope only for SUMO's grades (two columns fewer)
+    fcd = read_fcd_columns(options.fcd_file, skip=[
+        c for c, needed in (("angle_deg", options.wind_speed_mps > 0),
+                            ("slope_deg", options.grade_source == "sumo")) if not needed])
     # read once for the lanes and the surfaces, or from the cache (keyed by content)
     lanes, surfaces = cached_lane_index(options.net)
     use_surfaces = not (options.no_surfaces or options.sumo_compat)

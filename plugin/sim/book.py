@@ -210,8 +210,8 @@ class EnergyBook:
         ----------
         ids, type_ids, route_keys : list of str
             Vehicle id, vType id and route (or OD) key of each vehicle.
-        time_s : float
-            Departure time. [s]
+        time_s : float or sequence of float
+            Departure time, of all or of each vehicle. [s]
         """
         admitted = self._admit(ids, type_ids, route_keys, time_s)
         if admitted is None:
@@ -221,7 +221,7 @@ class EnergyBook:
         self.table.reset(slots, types.battery_capacity_wh[tix], types.initial_charge_wh[tix])
         self.slot_types[slots] = tix
 
-    def _admit(self, ids, type_ids, route_keys, time_s: float):
+    def _admit(self, ids, type_ids, route_keys, time_s):
         """The bookkeeping of :meth:`depart` without the slots' rows: the vehicles of
         known electric vTypes get a slot, their id and report metadata; the others are
         counted as skipped. Returns None (no vehicle admitted) or (their indices in
@@ -240,12 +240,14 @@ class EnergyBook:
             return None
         slots = self.table.take(len(keep))
         self._ensure_capacity()
+        each = np.ndim(time_s) > 0
         for k, slot in zip(keep, slots):
             vid = ids[k]
             self._slot_of[vid] = slot
             self._slot_id[slot] = vid
             self._slot_meta[slot] = {"vehicle_id": vid, "vtype": type_ids[k],
-                                     "route": route_keys[k], "depart_s": time_s}
+                                     "route": route_keys[k],
+                                     "depart_s": float(time_s[k]) if each else time_s}
         return keep, np.array(slots, dtype=np.int64), np.array(tidx, dtype=np.int64)
 
     def close(self, ids, time_s: float, status: str) -> None:

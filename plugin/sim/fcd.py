@@ -99,16 +99,17 @@ def _read_xml(path: Path):
     return df
 
 
-def _read_parquet(path: Path):
+def _read_parquet(path: Path, skip=()):
     """The model's columns of a Parquet FCD as a :class:`pyarrow.Table`: only the columns
-    the model reads (SUMO also writes z, edge, ...), the text columns as dictionaries (no
-    Python string a row). Through :class:`pyarrow.parquet.ParquetFile`: ``read_table``
-    goes through ``pyarrow.dataset``, whose first use costs 0.25 s."""
+    the model reads (SUMO also writes z, edge, ...) and not those named (standard names)
+    in ``skip``, the text columns as dictionaries (no Python string a row). Through
+    :class:`pyarrow.parquet.ParquetFile`: ``read_table`` goes through
+    ``pyarrow.dataset``, whose first use costs 0.25 s."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     schema = pq.read_schema(path)
-    columns = [c for c in schema.names if c in VARIABLE_MAP]
+    columns = [c for c in schema.names if c in VARIABLE_MAP and VARIABLE_MAP[c] not in skip]
     text = [c for c in columns if VARIABLE_MAP[c] in _TEXT
             and (pa.types.is_string(schema.field(c).type)
                  or pa.types.is_large_string(schema.field(c).type))]
@@ -202,9 +203,10 @@ class FcdColumns:
     """FCD rows as arrays, what :func:`replay` reads: one entry a row, rows in time order.
 
     The numbers are float64 in SI units (angles in degrees), the optional ones None when
-    the FCD lacks them. Each text column is a code a row (int64) and its distinct values
-    (``*_names``, object arrays of str), numbered in the order of first appearance (as
-    :func:`pandas.factorize` numbers them).
+    the FCD lacks them (or they were not read). Each text column is a code a row (an
+    integer array) and the values (``*_names``, object arrays of str) that the codes
+    index; the vehicles are numbered in the order of first appearance (as
+    :func:`pandas.factorize` numbers them), the vTypes and lanes in any order.
     """
 
     time_s: np.ndarray        # [s]
@@ -247,23 +249,33 @@ class FcdColumns:
                    numbers("y_m"), df.attrs.get("end_time_s"))
 
 
-def read_fcd_columns(path) -> FcdColumns:
+def read_fcd_columns(path, skip=()) -> FcdColumns:
     """Read SUMO FCD as :class:`FcdColumns`: the rows of :func:`read_fcd`, as arrays.
 
     A Parquet file as SUMO writes it (numbers, text as dictionaries, rows in time order)
     is read into the arrays directly, without pandas (the codes are the dictionaries'
-    indices, renumbered); any other file, and a Parquet file that is not like that, is
-    read by :func:`read_fcd`, with its checks and messages.
+    indices, the vehicles' renumbered); any other file, and a Parquet file that is not
+    like that, is read by :func:`read_fcd`, with its checks and messages.
+
+    ``skip``: optional columns (``angle_deg``, ``slope_deg``) not to read, left None:
+    the replay needs the heading only for wind and the slope only for
+    ``grade_source="sumo"``.
     """
     path = Path(path)
+    skip = set(skip)
+    if skip - {"angle_deg", "slope_deg"}:
+        raise ValueError(f"only the heading and the slope can be skipped, not {sorted(skip)}")
     if path.name.lower().endswith(".parquet") and path.is_file():
         try:
-            cols = _parquet_columns(_read_parquet(path))
+            cols = _parquet_columns(_read_parquet(path, skip))
         except Exception:  # read_fcd reads it again and says what is wrong
             cols = None
         if cols is not None:
             return cols
-    return FcdColumns.from_frame(read_fcd(path))
+    cols = FcdColumns.from_frame(read_fcd(path))
+    for c in skip:
+        setattr(cols, c, None)
+    return cols
 
 
 def _arrow_numbers(arr) -> np.ndarray | None:
@@ -300,11 +312,26 @@ def _chunked(col, fn) -> np.ndarray:
     return np.concatenate(parts) if parts else np.zeros(0)
 
 
-def _dictionary_codes(col, keep, rows):
-    """A dictionary column's rows as codes (int64) in the order of first appearance, and
-    the distinct values; None when the column is not text in dictionaries or has a
-    missing value in ``keep``'s rows (None: all rows). ``rows``: ``arange`` of the rows
-    kept."""
+def _float64(col) -> np.ndarray | None:
+    """A chunked numeric Arrow column as one float64 array, converted chunk by chunk into
+    it (no concatenated copy first); None for a column that is not numeric."""
+    views = [_arrow_numbers(c) for c in col.chunks]
+    if any(v is None for v in views):
+        return None
+    out = np.empty(sum(len(v) for v in views))
+    at = 0
+    for v in views:
+        out[at:at + len(v)] = v
+        at += len(v)
+    return out
+
+
+def _dictionary_codes(col, keep, rows=None):
+    """A dictionary column's rows as codes and the values they index; None when the
+    column is not text in dictionaries or has a missing value in ``keep``'s rows (None:
+    all rows). With ``rows`` (``arange`` of the rows kept) the codes are int64 and number
+    the distinct values in the order of first appearance; without, they are the
+    dictionary's indices."""
     import pyarrow as pa
 
     if not (pa.types.is_dictionary(col.type) and (pa.types.is_string(col.type.value_type)
@@ -322,6 +349,8 @@ def _dictionary_codes(col, keep, rows):
     if keep is not None:
         idx = idx[keep]
     names = np.asarray(col.chunk(0).dictionary.to_pylist(), dtype=object)
+    if rows is None:
+        return idx, names
     n = idx.size
     first = np.full(len(names), n, dtype=np.int64)
     np.minimum.at(first, idx, rows)
@@ -353,9 +382,9 @@ def _parquet_columns(table) -> FcdColumns | None:
         if c not in std:
             continue
         col = std[c]
-        if any(_arrow_numbers(ch) is None for ch in col.chunks):
+        a = _float64(col)
+        if a is None:
             return None
-        a = _chunked(col, _arrow_numbers).astype(np.float64)
         if col.null_count:
             a[~_chunked(col, _arrow_valid)] = np.nan
         if c == "time_s":
@@ -367,7 +396,8 @@ def _parquet_columns(table) -> FcdColumns | None:
     if t.size == 0 or not (t[1:] >= t[:-1]).all():
         return None
     rows = np.arange(t.size)
-    text = {c: _dictionary_codes(std[c], keep, rows) for c in _TEXT}
+    text = {c: _dictionary_codes(std[c], keep, rows if c == "vehicle_id" else None)
+            for c in _TEXT}
     if any(v is None for v in text.values()):
         return None
     return FcdColumns(t, numbers["speed_mps"], numbers["accel_mps2"], numbers["pos_m"],
@@ -516,11 +546,12 @@ def replay(data, lanes, vtype_params, *, dt_s: float | None = None,
     speed, accel, pos = cols.speed_mps, cols.accel_mps2, cols.pos_m
     angle, slope = cols.angle_deg, cols.slope_deg
     vtype_of_row, vtype_names = cols.vtype_code, cols.vtype_names
-    # per vehicle: last time, OD
+    # per vehicle: first and last row, OD
+    f_rows = np.flatnonzero(first)  # one a vehicle, in the order of departure
+    first_row = np.empty(len(ids), dtype=np.int64)
+    first_row[code[f_rows]] = f_rows
     last_row = np.zeros(len(ids), dtype=np.int64)
     last_row[code] = np.arange(n)                       # rows are time-sorted: last wins
-    first_row = np.full(len(ids), n, dtype=np.int64)
-    np.minimum.at(first_row, code, np.arange(n))
     edge_of = [lid.rsplit("_", 1)[0] if lid else ""
                for lid in lane_names[lane_of_row[[*first_row, *last_row]]]]
     k = len(ids)
@@ -529,74 +560,73 @@ def replay(data, lanes, vtype_params, *, dt_s: float | None = None,
     else:
         routes = [route_of.get(v, f"{edge_of[i]}->{edge_of[k + i]}") for i, v in enumerate(ids)]
     t_end = max(float(times[-1]), float(cols.end_time_s or times[-1]))
-    arrival_t = times[last_row] + dt
-    leaving = arrival_t <= t_end + 1e-9
-    # vehicles that arrive at each time
-    arrive_at: dict[float, list[int]] = {}
-    for i in np.flatnonzero(leaving):
-        arrive_at.setdefault(round(float(arrival_t[i]), 6), []).append(int(i))
-    slot_of_code = np.full(len(ids), -1, dtype=np.int64)
     trace_set = set(trace)
     is_traced = np.array([v in trace_set for v in ids], dtype=bool) if trace_set else None
-    # each step's counted, teleport and first rows: slices of these (no per-row arrays
-    # beyond them: a column gathered for all rows at once would cost 10 MB of fresh
-    # memory each, more than the small gathers of each step)
+    # Every vehicle's slot is opened before the first step (with its departure time)
+    # and closed after the last (with its arrival time): a slot is booked only by its
+    # own vehicle's rows, which lie between the two, so this books what opening it at
+    # the vehicle's first row and closing it in the step after its last row books, and
+    # the steps are left with the rows to count (no Python call a step for the
+    # departures and arrivals). The first rows are where the first climbs start.
+    vcodes = code[f_rows]
+    vids = list(ids[vcodes])
+    book.depart(vids, list(vtype_names[vtype_of_row[f_rows]]), [routes[i] for i in vcodes],
+                times[f_rows])
+    slot_of_code = np.full(len(ids), -1, dtype=np.int64)
+    slot_of_code[vcodes] = book.slots_of(vids)
+    ok = slot_of_code[vcodes] >= 0
+    book.seen_at(slot_of_code[vcodes][ok], lane_code[f_rows][ok], pos[f_rows][ok])
+    # each step's counted and teleport rows of vehicles with a slot: slices of these
     c_rows = np.flatnonzero(counted)
-    c_from, c_to = _bounds(c_rows, starts, ends)
+    c_slots = slot_of_code[code[c_rows]]
+    if c_slots.size and c_slots.min() < 0:  # rows of vehicles not modelled (their vType)
+        keep = c_slots >= 0
+        c_rows, c_slots = c_rows[keep], c_slots[keep]
+    c_vtype = book.slot_types[c_slots]
     t_rows = np.flatnonzero(tele)
-    t_from, t_to = _bounds(t_rows, starts, ends)
-    f_rows = np.flatnonzero(first)
-    f_from, f_to = _bounds(f_rows, starts, ends)
-    n_tele = 0
-    for j in range(len(starts)):
-        t = float(times[starts[j]])
+    t_slots = slot_of_code[code[t_rows]]
+    t_rows, t_slots = t_rows[t_slots >= 0], t_slots[t_slots >= 0]
+    step_times = times[starts].tolist()
+    c_from, c_to = (b.tolist() for b in _bounds(c_rows, starts, ends))
+    t_from, t_to = (b.tolist() for b in _bounds(t_rows, starts, ends))
+    account = book.account_compiled if compiled else None
+    for j, t in enumerate(step_times):
         book.time_s = t
-        gone = arrive_at.pop(round(t, 6), None)
-        if gone:
-            book.close([ids[i] for i in gone], t, "arrived")
-            slot_of_code[gone] = -1
         if t_to[j] > t_from[j]:
-            tp = t_rows[t_from[j]:t_to[j]]
-            tp = tp[slot_of_code[code[tp]] >= 0]
-            if tp.size:
-                np.add.at(book.table.teleports, slot_of_code[code[tp]], 1)
-                n_tele += int(tp.size)
-                # back on the road: the next step's climb starts here (as in the listener)
-                book.seen_at(slot_of_code[code[tp]], lane_code[tp], pos[tp])
-        if c_to[j] > c_from[j]:
-            cr = c_rows[c_from[j]:c_to[j]]
-            vc = code[cr]
-            slots = slot_of_code[vc]
-            if slots.min() < 0:  # rows of vehicles without a slot (vTypes not modelled)
-                ok = slots >= 0
-                cr, vc, slots = cr[ok], vc[ok], slots[ok]
-            if slots.size:
-                mask = is_traced[vc] if is_traced is not None else None
-                kw = dict(angle_deg=None if angle is None else angle[cr],
-                          slope_deg=None if slope is None else slope[cr],
-                          ids=list(ids[vc]) if mask is not None else None,
-                          lane_ids=list(lane_names[lane_of_row[cr]]) if mask is not None
-                          else None)
-                if compiled:
-                    book.account_compiled(
-                        t, slots, book.slot_types[slots], speed[cr], accel[cr],
-                        lane_code[cr], pos[cr],
-                        trace_idx=None if mask is None else np.flatnonzero(mask), **kw)
-                else:
-                    book.account(t, slots, book.gather(slots), speed[cr], accel[cr],
-                                 lane_code[cr], pos[cr], trace_mask=mask, **kw)
-        if f_to[j] > f_from[j]:
-            fr = f_rows[f_from[j]:f_to[j]]
-            vcodes = code[fr]
-            vids = [ids[i] for i in vcodes]
-            book.depart(vids, list(vtype_names[vtype_of_row[fr]]), [routes[i] for i in vcodes],
-                        t)
-            slot_of_code[vcodes] = book.slots_of(vids)
-            ok = slot_of_code[vcodes] >= 0
-            book.seen_at(slot_of_code[vcodes][ok], lane_code[fr][ok], pos[fr][ok])
+            tp, ts = t_rows[t_from[j]:t_to[j]], t_slots[t_from[j]:t_to[j]]
+            np.add.at(book.table.teleports, ts, 1)
+            # back on the road: the next step's climb starts here (as in the listener)
+            book.seen_at(ts, lane_code[tp], pos[tp])
+        a, b = c_from[j], c_to[j]
+        if b > a:
+            cr, slots = c_rows[a:b], c_slots[a:b]
+            if is_traced is None:
+                mask = kw_ids = kw_lanes = None
+            else:
+                vc = code[cr]
+                mask = is_traced[vc]
+                kw_ids, kw_lanes = list(ids[vc]), list(lane_names[lane_of_row[cr]])
+            ang = None if angle is None else angle[cr]
+            slo = None if slope is None else slope[cr]
+            if account is not None:
+                account(t, slots, c_vtype[a:b], speed[cr], accel[cr], lane_code[cr], pos[cr],
+                        trace_idx=None if mask is None else np.flatnonzero(mask),
+                        angle_deg=ang, slope_deg=slo, ids=kw_ids, lane_ids=kw_lanes)
+            else:
+                book.account(t, slots, book.gather(slots), speed[cr], accel[cr],
+                             lane_code[cr], pos[cr], trace_mask=mask, angle_deg=ang,
+                             slope_deg=slo, ids=kw_ids, lane_ids=kw_lanes)
         book.steps += 1
-    for t_a in sorted(arrive_at):  # arrivals in the step after the last time step
-        book.close([ids[i] for i in arrive_at[t_a]], t_a, "arrived")
+    n_tele = int(t_rows.size)
+    # arrivals: in the step after a vehicle's last row (at that step's time when it is in
+    # the FCD)
+    arrival_t = times[last_row] + dt
+    arrive_at: dict[float, list[int]] = {}
+    for i in np.flatnonzero(arrival_t <= t_end + 1e-9).tolist():
+        arrive_at.setdefault(round(float(arrival_t[i]), 6), []).append(i)
+    at_step = {round(t, 6): t for t in step_times}
+    for key in sorted(arrive_at):
+        book.close([ids[i] for i in arrive_at[key]], at_step.get(key, key), "arrived")
     book.time_s = t_end
     book.finish()
     return FcdResult(book, "complete", t_end, dt, n, n_tele)
