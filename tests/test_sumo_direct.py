@@ -376,14 +376,22 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
             read_speeds(objects, rows)
         some = rng.permutation(len(rows.ids))[:max(1, len(rows.ids) // 3)]
         sub = [rows.ids[i] for i in some]
-        gathered = rows.handles[some]
-        o_codes, o_pos = objects.lane_codes_at(sub, gathered)
+        if k % 3:  # a gather of the rows' handles, scattered back
+            gathered = rows.handles[some]
+            o_codes, o_pos = objects.lane_codes_at(sub, gathered)
+            assert (gathered != 0).all()
+            rows.handles[some] = gathered
+            assert_array_equal(objects.positions(sub, gathered), o_pos)
+        else:  # the rows named, all ids and handles passed (what the listener does)
+            o_codes, o_pos = objects.lane_codes_at(rows.ids, rows.handles, some)
+            assert (rows.handles[some] != 0).all()
+            assert_array_equal(objects.positions(rows.ids, rows.handles, some), o_pos)
+            assert_array_equal(reader.positions(rows.ids, rows.handles, some), o_pos)
         assert_array_equal(o_codes, [code_of.get(v.getLaneID(i), -1) for i in sub])
         assert_array_equal(o_pos, [v.getLanePosition(i) for i in sub])
-        assert (gathered != 0).all()
-        rows.handles[some] = gathered
-        assert_array_equal(objects.positions(sub, gathered), o_pos)
     assert -1 in seen and len(seen) > 10
+    with pytest.raises(IndexError, match="not a row"):
+        objects.lane_codes_at(rows.ids, rows.handles, np.array([len(rows.ids)]))
     with pytest.raises(ValueError, match="int64"):
         _sumo_direct.read_lanes(ids[:2], np.empty(2), np.empty(2))
     with pytest.raises(TypeError):
@@ -434,6 +442,8 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
         assert ev.arrived == list(conn.api.simulation.getArrivedIDList())
         assert ev.teleport_start == list(conn.api.simulation.getStartingTeleportIDList())
         assert ev.teleport_end == list(conn.api.simulation.getEndingTeleportIDList())
+        # the time in the same call, through the vehicle objects' binding
+        assert objects.events().time_s == conn.api.simulation.getTime()
         arrived += len(ev.arrived)
     assert departed > 30 and arrived > 10
     with pytest.raises(conn.api.TraCIException, match="not known"):

@@ -181,18 +181,19 @@ bool check_ids(PyObject* ids) {
 }
 
 // each(i, nullptr) for i = 0 .. n - 1; where it returns false (it needs the id), again as
-// each(i, &id) with ids[i] as a std::string, which must then return true. False with a
-// Python error set where an id is not a str or SUMO raised (SUMO's message, as the
-// exception class given to bind()).
+// each(i, &id) with ids[i] as a std::string (ids[rows[i]] with rows), which must then
+// return true. False with a Python error set where an id is not a str or SUMO raised
+// (SUMO's message, as the exception class given to bind()).
 template <typename Each>
-bool for_each_handle(PyObject* ids, Py_ssize_t n, Each each) {
+bool for_each_handle(PyObject* ids, Py_ssize_t n, Each each,
+                     const long long* rows = nullptr) {
     PyObject** items = PySequence_Fast_ITEMS(ids);
     std::string id;
     try {
         for (Py_ssize_t i = 0; i < n; ++i) {
             if (each(i, nullptr)) continue;
             Py_ssize_t len;
-            const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
+            const char* s = PyUnicode_AsUTF8AndSize(items[rows ? rows[i] : i], &len);
             if (!s) return false;
             id.assign(s, static_cast<size_t>(len));
             each(i, &id);
@@ -478,15 +479,16 @@ const void* object_of(const std::string& id) {
 // is not an MSVehicle (handle 0). Errors as for_each_handle.
 template <typename Fast, typename ById>
 bool for_each_vehicle(PyObject* ids, Py_ssize_t n, long long* handles, const Validity& v,
-                      Fast fast, ById by_id) {
+                      Fast fast, ById by_id, const long long* rows = nullptr) {
     return for_each_handle(ids, n, [&](Py_ssize_t i, const std::string* id) -> bool {
-        const void* veh = v.all_stale ? nullptr : reinterpret_cast<const void*>(handles[i]);
+        long long& handle = handles[rows ? rows[i] : i];
+        const void* veh = v.all_stale ? nullptr : reinterpret_cast<const void*>(handle);
         if (veh && !v.gone.empty() && std::binary_search(v.gone.begin(), v.gone.end(), veh))
             veh = nullptr;
         if (!veh) {
             if (!id) return false;  // ask for the id
             veh = object_of(*id);
-            handles[i] = reinterpret_cast<long long>(veh);
+            handle = reinterpret_cast<long long>(veh);
             if (!veh) {  // not an MSVehicle
                 by_id(i, *id);
                 return true;
@@ -494,7 +496,7 @@ bool for_each_vehicle(PyObject* ids, Py_ssize_t n, long long* handles, const Val
         }
         fast(i, veh);
         return true;
-    });
+    }, rows);
 }
 
 // The arguments common to the object reads: ids, the handles buffer, the epoch and token.
@@ -565,21 +567,39 @@ long long lane_object_code(const void* lane) {
     return found == lane_object_codes.end() ? -1 : found->second;
 }
 
-// read_lanes_at(ids, handles, codes, pos, epoch, token) -> None: read_lanes() of some of
-// the caller's rows (handles: theirs, gathered; the handles looked up are written there),
-// through their kept vehicle objects. The state changes are not consumed.
+// read_lanes_at(ids, handles, codes, pos, epoch, token[, rows]) -> None: read_lanes() of
+// some of the caller's rows (handles: theirs, gathered; the handles looked up are written
+// there), through their kept vehicle objects. With rows (int64), ids and handles are all
+// the caller's rows and only the rows named are read: codes[j] and pos[j] are those of
+// ids[rows[j]] (no gather of ids and handles by the caller). The state changes are not
+// consumed.
 PyObject* read_lanes_at(PyObject*, PyObject* args) {
     PyObject* ids;
     PyObject* handles_obj;
     PyObject* codes_obj;
     PyObject* pos_obj;
+    PyObject* rows_obj = nullptr;
     long long their_epoch, token;
-    if (!PyArg_ParseTuple(args, "OOOOLL", &ids, &handles_obj, &codes_obj, &pos_obj,
-                          &their_epoch, &token))
+    if (!PyArg_ParseTuple(args, "OOOOLL|O", &ids, &handles_obj, &codes_obj, &pos_obj,
+                          &their_epoch, &token, &rows_obj))
         return nullptr;
-    Buffer handles, codes_buf, pos_buf;
+    Buffer handles, codes_buf, pos_buf, rows_buf;
     if (!object_read_start(ids, handles_obj, handles)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    const long long* rows = nullptr;
+    if (rows_obj) {
+        if (!rows_buf.get<long long>(rows_obj, "qlL", 0, "rows")) return nullptr;
+        rows = rows_buf.data<long long>();
+        const Py_ssize_t all = n;
+        n = rows_buf.view.len / static_cast<Py_ssize_t>(sizeof(long long));
+        for (Py_ssize_t j = 0; j < n; ++j) {
+            if (rows[j] < 0 || rows[j] >= all) {
+                PyErr_Format(PyExc_IndexError, "rows[%zd] = %lld is not a row of ids", j,
+                             rows[j]);
+                return nullptr;
+            }
+        }
+    }
     if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
         !pos_buf.get<double>(pos_obj, "d", n, "pos"))
         return nullptr;
@@ -590,7 +610,8 @@ PyObject* read_lanes_at(PyObject*, PyObject* args) {
         !for_each_vehicle(
             ids, n, handles.data<long long>(), v,
             [&](Py_ssize_t i, const void* veh) { object_lane(veh, codes[i], pos[i]); },
-            [&](Py_ssize_t i, const std::string& id) { lane_by_id(id, codes[i], pos[i]); }))
+            [&](Py_ssize_t i, const std::string& id) { lane_by_id(id, codes[i], pos[i]); },
+            rows))
         return nullptr;
     Py_RETURN_NONE;
 }
@@ -748,27 +769,34 @@ PyObject* str_list(const std::vector<std::string>& values) {
     return list;
 }
 
-// events() -> (departed, arrived, starting teleport, ending teleport): libsumo's id lists
-// of the last step, as lists of str, in one call.
+// events() -> (departed, arrived, starting teleport, ending teleport, time): libsumo's id
+// lists of the last step, as lists of str, and libsumo::Simulation::getTime() (None
+// without the vehicle objects bound), in one call.
 PyObject* events(PyObject*, PyObject*) {
     if (!event_lists[0]) {
         PyErr_SetString(PyExc_RuntimeError, "not bound");
         return nullptr;
     }
     PyObject* lists[4] = {nullptr, nullptr, nullptr, nullptr};
+    double now = 0.0;
+    bool failed = false;
     try {
         for (int k = 0; k < 4; ++k) {
             lists[k] = str_list(event_lists[k]());
             if (!lists[k]) break;
         }
+        if (have_objects) now = objects.time();
     } catch (const std::exception& e) {
         PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
+        failed = true;
     }
-    if (!lists[0] || !lists[1] || !lists[2] || !lists[3]) {
+    if (failed || !lists[0] || !lists[1] || !lists[2] || !lists[3]) {
         for (PyObject* list : lists) Py_XDECREF(list);
         return nullptr;
     }
-    return Py_BuildValue("(NNNN)", lists[0], lists[1], lists[2], lists[3]);
+    if (!have_objects)
+        return Py_BuildValue("(NNNNO)", lists[0], lists[1], lists[2], lists[3], Py_None);
+    return Py_BuildValue("(NNNNd)", lists[0], lists[1], lists[2], lists[3], now);
 }
 
 // step(time) -> None: libsumo::Simulation::step(time) without the GIL.
@@ -812,8 +840,9 @@ PyMethodDef methods[] = {
      "read_speeds(ids, handles, out, epoch, token) -> epoch: the speeds through the kept "
      "vehicle objects"},
     {"read_lanes_at", read_lanes_at, METH_VARARGS,
-     "read_lanes_at(ids, handles, codes, pos, epoch, token): read_lanes through the kept "
-     "vehicle objects"},
+     "read_lanes_at(ids, handles, codes, pos, epoch, token[, rows]): read_lanes through "
+     "the kept vehicle objects (with rows, a writable int64 array: of ids[rows], ids and "
+     "handles being all the caller's rows)"},
     {"bind_lanes", bind_lanes, METH_VARARGS,
      "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},
     {"read_lanes", read_lanes, METH_VARARGS,
@@ -822,7 +851,8 @@ PyMethodDef methods[] = {
      "depart_info(ids[, handles, codes, pos, speeds, epoch, token]) -> (type ids, route "
      "ids, first edges, last edges)"},
     {"events", events, METH_NOARGS,
-     "events() -> (departed, arrived, starting teleport, ending teleport) id lists"},
+     "events() -> (departed, arrived, starting teleport, ending teleport) id lists, and "
+     "SUMO's time (None without the vehicle objects)"},
     {"step", step, METH_VARARGS,
      "step(time=0.0): libsumo::Simulation::step(time) with the GIL released"},
     {nullptr, nullptr, 0, nullptr}};

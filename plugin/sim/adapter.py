@@ -395,6 +395,14 @@ def detach_listener(conn: Connection, listener_id: int) -> None:
     conn.api.removeStepListener(listener_id)
 
 
+def step_releases_gil(conn: Connection) -> bool:
+    """Whether :meth:`Connection.step` runs SUMO's step with Python's GIL released (libsumo
+    with :func:`direct`, see :func:`_step_function`), so that another thread can run
+    Python meanwhile."""
+    return (conn.backend == "libsumo" and direct(conn) is not None and callable(
+        getattr(getattr(conn.api, "_stepManager", None), "manageStepListeners", None)))
+
+
 def _step_function(conn: Connection):
     """What :meth:`Connection.step` calls: with libsumo and :func:`direct`, SUMO's C++
     step without the GIL followed by libsumo's own call of its step listeners (what
@@ -417,12 +425,14 @@ def _step_function(conn: Connection):
 
 
 class StepEvents(NamedTuple):
-    """What happened to vehicles in the last step (lists of ids)."""
+    """What happened to vehicles in the last step (lists of ids), and SUMO's time now
+    (``simulation.getTime``, read in the same call where the reader can; else None). [s]"""
 
     departed: list
     arrived: list
     teleport_start: list
     teleport_end: list
+    time_s: float | None = None
 
 
 class VehicleState(NamedTuple):
@@ -618,10 +628,12 @@ class StateReader:
         """Current speed of ``ids``. [m/s]"""
         return self._bulk[0](ids)
 
-    def positions(self, ids, handles=None) -> np.ndarray:
-        """Lane position of ``ids``. [m] ``handles``: see :meth:`lane_codes_at`."""
+    def positions(self, ids, handles=None, rows=None) -> np.ndarray:
+        """Lane position of ``ids``. [m] ``handles``, ``rows``: see :meth:`lane_codes_at`."""
         if handles is not None and self._read_speeds is not None:
-            return self.lane_codes_at(ids, handles)[1]
+            return self.lane_codes_at(ids, handles, rows)[1]
+        if rows is not None:
+            ids = [ids[i] for i in rows.tolist()]
         return self._bulk[2](ids)
 
     def bind_lanes(self, code_of: dict) -> None:
@@ -635,20 +647,29 @@ class StateReader:
                 names[code] = name
             mod.bind_lanes(names)
 
-    def lane_codes_at(self, ids, handles=None) -> tuple[np.ndarray, np.ndarray]:
+    def lane_codes_at(self, ids, handles=None, rows=None) -> tuple[np.ndarray, np.ndarray]:
         """The lane code (:meth:`bind_lanes`; −1: a lane not among them) and lane position
         of ``ids``: (int64 array, float array [m]); no lane id strings. ``handles``: an
-        int64 array of ``len(ids)``, these vehicles' handles of :meth:`read` (a gather,
-        0 for vehicles not read yet), read through, and completed, where the reader reads
-        SUMO's vehicle objects (the caller may keep them for :meth:`read`)."""
-        n = len(ids)
+        int64 array of ``len(ids)``, these vehicles' handles of :meth:`read` (0 for
+        vehicles not read yet), read through, and completed, where the reader reads
+        SUMO's vehicle objects (the caller may keep them for :meth:`read`). ``rows``
+        (int64 array): read only ``ids[rows]`` (``handles`` are then those of all of
+        ``ids``: the handles :meth:`read` keeps, no gather)."""
         mod = direct(self.conn)
-        if mod is not None:
+        if mod is not None and handles is not None and self._read_speeds is not None:
+            n = len(ids) if rows is None else len(rows)
             codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
-            if handles is not None and self._read_speeds is not None:
+            if rows is None:
                 mod.read_lanes_at(ids, handles, codes, pos, self._epoch, self._token)
             else:
-                mod.read_lanes(ids, codes, pos)
+                mod.read_lanes_at(ids, handles, codes, pos, self._epoch, self._token, rows)
+            return codes, pos
+        if rows is not None:
+            ids = [ids[i] for i in rows.tolist()]
+        n = len(ids)
+        if mod is not None:
+            codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
+            mod.read_lanes(ids, codes, pos)
             return codes, pos
         lane_ids, pos = self.places(ids)
         return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, n), pos

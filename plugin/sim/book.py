@@ -240,7 +240,7 @@ class EnergyBook:
             return None
         slots = self.table.take(len(keep))
         self._ensure_capacity()
-        each = np.ndim(time_s) > 0
+        each = not isinstance(time_s, (float, int))  # (np.ndim costs 1 µs a call)
         for k, slot in zip(keep, slots):
             vid = ids[k]
             self._slot_of[vid] = slot
@@ -515,10 +515,9 @@ class EnergyBook:
         """The arguments of :func:`roadload.physics.kernel.step_account` that change only when a
         table grows or a new vType arrives (built again then)."""
         t, e = self.table, self.edges
-        key = (t.floats, self._type_arrays)
         cached = self._static_args
-        if cached is not None and all(a is b for a, b in zip(cached[0], key)):
-            return cached[1]
+        if cached is not None and cached[0] is t.floats and cached[1] is self._type_arrays:
+            return cached[2]
         st = self.settings
         tp, drive = self._types_for_kernel()
         maps = self._maps
@@ -528,7 +527,7 @@ class EnergyBook:
                 *(np.ascontiguousarray(a) for a in maps), self._lane_rows, self._piece_rows,
                 t.floats, t.ints, t.depleted,
                 e.floats, e.traversals)
-        self._static_args = (key, args)
+        self._static_args = (t.floats, self._type_arrays, args)
         return args
 
     def account_compiled(self, time_s: float, slots, vtype, speed_mps, accel_mps2,
