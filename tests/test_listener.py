@@ -473,3 +473,80 @@ def test_vehicles_inserted_where_their_route_ends(tmp_path):
                 for x in ts if x.get("id") == vid]
         assert rows and all(r == 0.0 for r in rows)
     assert t["ev0"]["steps"] > 50  # the run itself went on
+
+
+def _hand_run(cfg, end_s=None, **kw):
+    """Run ``cfg`` (to ``end_s``) with a RoadLoadListener built with ``kw``; returns it."""
+    options = RunOptions(config=cfg, end_s=end_s)
+    files, catalog, lanes, factors = prepare(options)
+    conn = adapter.start(sumo_arguments(files, options))
+    try:
+        catalog.conn = conn
+        lis = RoadLoadListener(conn, lanes, catalog, rolling_factor=factors, **kw)
+        while conn.running():
+            conn.step()
+            lis.step()
+        lis.finish()
+    finally:
+        conn.close()
+    return lis
+
+
+def test_the_booking_beside_sumos_next_step_books_what_the_step_books():
+    """``overlap``: each step's booking runs on the worker thread while SUMO computes the
+    next step. On 400 s of hilltown (departures, arrivals, steps with hundreds of
+    vehicles) every total, every edge and every depletion is bit for bit what the
+    booking inside the step gives."""
+    from roadload import scenarios
+
+    cfg = scenarios.scenario_config("hilltown")
+    a = _hand_run(cfg, 400.0, overlap=True)
+    b = _hand_run(cfg, 400.0, overlap=False)
+    assert a.overlapped and not b.overlapped
+    (ma, ta), (mb, tb) = a.vehicle_totals(), b.vehicle_totals()
+    assert len(ma) > 200 and ma == mb
+    for k in ta:
+        np.testing.assert_array_equal(ta[k], tb[k], err_msg=k)
+    np.testing.assert_array_equal(a.edges.floats, b.edges.floats)
+    np.testing.assert_array_equal(a.edges.traversals, b.edges.traversals)
+    assert a.depletions == b.depletions and a.steps == b.steps
+
+
+def test_an_error_in_the_overlapped_booking_is_raised_by_the_next_step(tmp_path):
+    """A booking that fails on the worker thread raises its error in the main thread, at
+    the next step (or at finish), not never."""
+    cfg = hill_scenario(tmp_path, n_cars=3)
+    options = RunOptions(config=cfg)
+    files, catalog, lanes, factors = prepare(options)
+    conn = adapter.start(sumo_arguments(files, options))
+    try:
+        catalog.conn = conn
+        lis = RoadLoadListener(conn, lanes, catalog, overlap=True)
+        assert lis.overlapped
+        account = lis.stepper.account
+        calls = []
+
+        def failing(*a):
+            calls.append(1)
+            if len(calls) == 5:
+                raise RuntimeError("booking failed")
+            return account(*a)
+
+        lis.stepper.account = failing
+        with pytest.raises(RuntimeError, match="booking failed"):
+            for _ in range(200):
+                conn.step()
+                lis.step()
+        assert len(calls) == 5  # raised by the step after the failing one
+        lis.wait()  # nothing pending, nothing raised again
+    finally:
+        conn.close()
+
+
+def test_no_overlap_with_hooks_or_the_numpy_step(tmp_path):
+    """Hooks read the book after each step, and the NumPy step is the reference: both
+    book inside the step."""
+    cfg = hill_scenario(tmp_path, n_cars=2)
+    hooked = _hand_run(cfg, 30.0, overlap=True, hooks=(lambda lis, t: None,))
+    numpy_step = _hand_run(cfg, 30.0, overlap=True, fused=False)
+    assert not hooked.overlapped and not numpy_step.overlapped
