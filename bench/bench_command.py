@@ -7,7 +7,6 @@ Usage::
     python bench/bench_command.py fcd CFG.sumocfg [--end S] [--pairs 5]
     python bench/bench_command.py profile CFG.sumocfg [--end S]
     python bench/bench_command.py ab CFG.sumocfg [--end S]
-    python bench/bench_command.py overlap CFG.sumocfg [--end S]
 
 Method
 ------
@@ -586,76 +585,10 @@ def ab_reads(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
     return out
 
 
-def ab_overlap(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
-    """The listener with its booking overlapped with SUMO's next step (A) against the
-    booking done in the step itself (B), in one run, in blocks of four steps (A B B A or
-    B A A B at random); for each, the listener's time and SUMO's (the time of
-    ``conn.step()``, which with A includes any wait for the booking, and SUMO's own
-    step slowed by the booking running beside it) over the steps with at least
-    ``min_vehicles`` computed, and their sum: what a step costs a user."""
-    sys.path.insert(0, str(ROOT))
-    import numpy as np
-
-    from roadload.sim import adapter, runner
-
-    options = runner.RunOptions(config=cfg, end_s=end)
-    files, catalog, lanes, factors = runner.prepare(options)  # as roadload run reads them
-    conn = adapter.start(runner.sumo_arguments(files, options))
-    try:
-        catalog.conn = conn
-        lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors,
-                                      overlap=True)
-        if not lis.overlapped:
-            raise SystemExit("the booking cannot overlap here (SUMO's step keeps the GIL)")
-        pending = lis._pending
-        rng = np.random.default_rng(1)
-        lis_t, sumo_t = {True: [], False: []}, {True: [], False: []}
-        k, flip, before, counted = 0, False, None, False
-        pc = time.perf_counter
-        while conn.running():
-            if k % 4 == 0:
-                flip = bool(rng.integers(2))
-            a = (k % 4 in (0, 3)) != flip
-            k += 1
-            t0 = pc()
-            conn.step()  # with the step before's booking beside it, if that overlapped
-            t1 = pc()
-            pending.join()  # (a no-op after an overlapped step: done during the step)
-            lis._pending = pending if a else None
-            lis.step()
-            t2 = pc()
-            if before is not None and counted:  # SUMO's step goes to the booking beside it
-                sumo_t[before].append(t1 - t0)
-            counted = lis._cs.n >= min_vehicles
-            if counted:
-                lis_t[a].append(t2 - t1)
-            before = a
-        lis._pending = pending
-        lis.finish()
-    finally:
-        conn.close()
-    out = {}
-    for a, name in ((True, "overlapped"), (False, "in step")):
-        li, su = np.asarray(lis_t[a]), np.asarray(sumo_t[a])
-        out[name] = {"steps": int(li.size), "listener_ms": 1e3 * float(li.mean()),
-                     "sumo_ms": 1e3 * float(su.mean()),
-                     "share": float(li.mean() / su.mean())}
-        print(f"{name:10s} {li.size} steps with >= {min_vehicles} vehicles: listener "
-              f"{1e3 * li.mean():.3f} ms, SUMO's next step {1e3 * su.mean():.3f} ms; "
-              f"listener / SUMO {100 * li.mean() / su.mean():.2f} %")
-    extra = out["overlapped"]["listener_ms"] + out["overlapped"]["sumo_ms"] - (
-        out["in step"]["listener_ms"] + out["in step"]["sumo_ms"])
-    out["overlapped_minus_in_step_ms"] = extra
-    print(f"a step with the booking overlapped costs {extra:+.3f} ms against the booking "
-          f"in the step ({100 * extra / out['in step']['sumo_ms']:+.2f} % of SUMO's step)")
-    return out
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "ab", "overlap"))
-    ap.add_argument("config", nargs="?", default=None,
-                    help=".sumocfg (run, fcd, profile, ab, overlap)")
+    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "ab"))
+    ap.add_argument("config", nargs="?", default=None, help=".sumocfg (run, fcd, profile, ab)")
     ap.add_argument("--end", type=float, default=None, help="end time [s] (default: the "
                     "configuration's; grid: 600)")
     ap.add_argument("--pairs", type=int, default=5, help="rounds")
@@ -691,8 +624,6 @@ def main(argv=None) -> int:
             res = bench_fcd(cfg, end, a.pairs, tmp)
         elif a.mode == "ab":
             res = ab_reads(cfg, end)
-        elif a.mode == "overlap":
-            res = ab_overlap(cfg, end)
         else:
             res = profile(cfg, end, tmp)
             res["numba"] = numba_costs(cfg, end, tmp)

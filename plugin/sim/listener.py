@@ -24,10 +24,7 @@ Per step, for all vehicles at once:
    :mod:`roadload.physics.accounting` (per vehicle, per edge, state of charge); or
    :class:`NumpyStepper` (``fused=False``, or no compiled loops), the same functions on
    arrays (:meth:`roadload.sim.book.EnergyBook.account`, the FCD path's code). The
-   tests hold the two equal. With ``overlap`` (default where SUMO's step releases
-   Python's GIL), this booking runs on a worker thread while SUMO computes the next
-   step, and the listener waits for it at the start of its next step: the same
-   arithmetic in the same order, off the simulation's critical path.
+   tests hold the two equal.
 
 Which steps count (the same rules as SUMO's battery device, MODEL-NOTES "SUMO facts"):
 
@@ -41,9 +38,6 @@ Which steps count (the same rules as SUMO's battery device, MODEL-NOTES "SUMO fa
 from __future__ import annotations
 
 import logging
-import os
-import queue
-import threading
 from itertools import repeat
 from typing import Callable
 
@@ -64,71 +58,6 @@ LANE_CHECK_EVERY = 64
 #: A re-read position on the same lane that differs from the advanced one by more
 #: than this ends "on-change". [m]
 LANE_POS_TOLERANCE_M = 1e-6
-
-
-class _Worker:
-    """The one daemon thread of the process that runs the listeners' overlapped
-    bookings (:class:`_Pending`), in the order they come. Started at the first; started
-    again in a forked child (threads do not survive a fork)."""
-
-    def __init__(self):
-        self._jobs = queue.SimpleQueue()
-        self._thread = None
-        self._start = threading.Lock()
-
-    def put(self, job) -> None:
-        with self._start:
-            if self._thread is None or not self._thread.is_alive():
-                self._jobs = queue.SimpleQueue()
-                self._thread = threading.Thread(target=self._run, args=(self._jobs,),
-                                                name="roadload-booking", daemon=True)
-                self._thread.start()
-        self._jobs.put(job)
-
-    @staticmethod
-    def _run(jobs) -> None:
-        while True:
-            jobs.get()()
-
-
-_WORKER = _Worker()
-
-
-class _Pending:
-    """A listener's step booking on the worker thread: at most one at a time.
-
-    :meth:`submit` hands the booking over (it runs once the main thread lets go of the
-    GIL, which SUMO's step does); :meth:`join` waits until it is done and raises what it
-    raised, in the main thread."""
-
-    def __init__(self):
-        self._done = threading.Lock()  # held while a booking is pending
-        self._error: BaseException | None = None
-        self.pending = False
-
-    def submit(self, fn) -> None:
-        self.join()
-        self._done.acquire()
-        self.pending = True
-
-        def job():
-            try:
-                fn()
-            except BaseException as exc:  # raised again by join(), in the main thread
-                self._error = exc
-            finally:
-                self._done.release()
-
-        _WORKER.put(job)
-
-    def join(self) -> None:
-        if not self.pending:
-            return
-        with self._done:
-            self.pending = False
-        if self._error is not None:
-            exc, self._error = self._error, None
-            raise exc
 
 
 class _ComputeSet:
@@ -278,17 +207,15 @@ class NumpyStepper:
             lis._close(both, time_s, "arrived")
         lis._join(ids, info.speeds)
 
-    def account(self, time_s: float, st, code, pos_m, lane_ids, traced, n: int) -> None:
-        """Book the step of the compute set's first ``n`` vehicles (those read: ``st``,
-        the state read; vehicles that joined since are rows ``n`` on)."""
+    def account(self, time_s: float, st, code, pos_m, lane_ids, traced) -> None:
+        """Book the step of the compute set's vehicles (``st``: the state read)."""
         lis = self.lis
         cs = lis._cs
-        c = cs.cols
-        last = c["last_speed"][:n]
+        last = cs.col("last_speed")
         accel = ((st.speed_mps - last) / lis.dt_s if st.accel_mps2 is None
                  else st.accel_mps2)
         last[:] = st.speed_mps
-        lis.account(time_s, c["slot"][:n], lis._type_arrays.take(c["vtype"][:n]),
+        lis.account(time_s, cs.col("slot"), lis._type_arrays.take(cs.col("vtype")),
                     st.speed_mps, accel,
                     code, pos_m, angle_deg=st.angle_deg, slope_deg=st.slope_deg,
                     trace_mask=traced, ids=cs.ids, lane_ids=lane_ids,
@@ -383,8 +310,8 @@ class CompiledStepper(NumpyStepper):
         if code is None:  # (depart_info read no places)
             handles = np.zeros(len(ids), dtype=np.int64)
             code, pos = lis.reader.lane_codes_at(ids, handles)
-        traced = (np.array([v in lis.trace_ids for v in ids], dtype=bool) if lis.trace_ids
-                  else np.zeros(len(ids), dtype=bool))
+        traced = np.array([v in lis.trace_ids for v in ids] if lis.trace_ids
+                          else [False] * len(ids), dtype=bool)
         cs, t, types = lis._cs, lis.table, lis._type_arrays
         n0 = cs.reserve(len(ids))
         c = cs.cols
@@ -397,13 +324,12 @@ class CompiledStepper(NumpyStepper):
             lis._lane_rows, lis._piece_rows)
         cs.extend(ids, handles)
 
-    def account(self, time_s: float, st, code, pos_m, lane_ids, traced, n: int) -> None:
+    def account(self, time_s: float, st, code, pos_m, lane_ids, traced) -> None:
         lis = self.lis
         cs = lis._cs
-        c = cs.cols
         lis.account_compiled(
-            time_s, c["slot"][:n], c["vtype"][:n], st.speed_mps, st.accel_mps2, code,
-            pos_m, last_speed=c["last_speed"][:n], angle_deg=st.angle_deg,
+            time_s, cs.col("slot"), cs.col("vtype"), st.speed_mps, st.accel_mps2, code,
+            pos_m, last_speed=cs.col("last_speed"), angle_deg=st.angle_deg,
             slope_deg=st.slope_deg, ids=cs.ids, lane_ids=lane_ids,
             trace_idx=None if traced is None else np.flatnonzero(traced),
             flat_road=not lis._need_pos)
@@ -486,7 +412,7 @@ class RoadLoadListener(EnergyBook):
 
     def __init__(self, conn, lanes, vtype_params: Callable, *, hooks=(),
                  accel_source: str = "speed", lane_reads: str = "on-change",
-                 fused: bool = True, overlap: bool | None = None, **kw):
+                 fused: bool = True, **kw):
         from roadload.sim.adapter import StateReader  # the adapter owns every SUMO call
 
         super().__init__(lanes, vtype_params, conn.step_length_s(), **kw)
@@ -533,13 +459,6 @@ class RoadLoadListener(EnergyBook):
             except ImportError as exc:  # no ahead-of-time module, numba missing or broken
                 log.warning("the compiled step is not available (%s): running the NumPy "
                             "step, which gives the same results more slowly", exc)
-        if overlap is None:
-            overlap = os.environ.get("ROADLOAD_OVERLAP", "1").strip() != "0"
-        from roadload.sim.adapter import step_releases_gil
-
-        #: the step's booking on the worker thread (None: booked in the step itself)
-        self._pending = (_Pending() if overlap and not self.hooks and self.stepper.compiled
-                         and step_releases_gil(conn) else None)
 
     @property
     def fused(self) -> bool:
@@ -603,32 +522,13 @@ class RoadLoadListener(EnergyBook):
     def seen_at(self, slots, lane_code, pos_m) -> None:
         self.stepper.seen_at(slots, lane_code, pos_m)
 
-    @property
-    def overlapped(self) -> bool:
-        """Whether a step's booking runs while SUMO computes the next step (``overlap``)."""
-        return self._pending is not None
-
-    def wait(self) -> None:
-        """Wait for the last step's booking (with ``overlap``; raises what it raised).
-        The totals are complete after it; :meth:`step` and :meth:`finish` call it."""
-        if self._pending is not None:
-            self._pending.join()
-
-    def finish(self) -> None:
-        self.wait()
-        super().finish()
-
     def step(self, t=0) -> bool:
         """Process the step that SUMO has just done. Returns True (stay attached)."""
-        pending = self._pending
-        if pending is not None:
-            pending.join()  # the last step's booking (done while SUMO stepped)
         # SUMO labels a step's outputs (FCD, battery-output, depart times) with the time
         # at which the step began; getTime() already reports the next step's time.
-        ev = self.reader.events()
-        now = ev.time_s if ev.time_s is not None else self.conn.time_s()
-        time_s = float(now) - self.dt_s
+        time_s = float(self.conn.time_s()) - self.dt_s
         self.time_s = time_s
+        ev = self.reader.events()
         if ev.arrived:
             self._close(ev.arrived, time_s, "arrived")
         if ev.teleport_start:
@@ -637,9 +537,8 @@ class RoadLoadListener(EnergyBook):
                 self.table.teleports[self._slot_of[vid]] += 1
             self.lost([self._slot_of[v] for v in tele])
             self._cs.remove(tele)
-        # the step's booking of the vehicles read; after the joins and departures below,
-        # which add rows after them and touch only their own slots
-        booking = self._compute(time_s) if self._cs.n else None
+        if self._cs.n:
+            self._compute(time_s)
         if ev.teleport_end:  # back on the road: computed from the next step on
             back = [v for v in ev.teleport_end if v in self._slot_of and v not in self._cs.pos]
             self._join(back, self.reader.speeds(back))
@@ -654,20 +553,12 @@ class RoadLoadListener(EnergyBook):
                 arrived = set(ev.arrived)
                 both = [v for v in ids if v in arrived]
             self.stepper.depart(ids, info, routes, time_s, both)
-        if booking is not None:
-            if pending is not None:
-                pending.submit(booking)  # runs while SUMO computes the next step
-            else:
-                booking()
         self.steps += 1
         for hook in self.hooks:
             hook(self, time_s)
         return True
 
-    def _compute(self, time_s: float):
-        """Read the compute set's vehicles and advance their lanes; returns the step's
-        booking of them (a function of no arguments, to call once) or None (nothing
-        left to book, or booked already: a step without positions)."""
+    def _compute(self, time_s: float) -> None:
         cs = self._cs
         if cs.moved > max(64, cs.n // 4):  # arrivals have shuffled the read order
             cs.sort()
@@ -688,7 +579,7 @@ class RoadLoadListener(EnergyBook):
                 raise
             self._close(gone, time_s, "removed")
             if not cs.n:
-                return None
+                return
             st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change,
                                   handles=cs.col("handle"))
         traced = cs.col("traced") if self.trace_ids else None
@@ -696,21 +587,15 @@ class RoadLoadListener(EnergyBook):
             code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
         else:
             code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
-        n = cs.n
-        account = self.stepper.account
-        if pos_m is not None:
-            return lambda: account(time_s, st, code, pos_m, lane_ids, traced, n)
-        # without positions, the place of a depletion is read from SUMO: booked now
         n_dep = len(self.depletions)
-        account(time_s, st, code, pos_m, lane_ids, traced, n)
-        if len(self.depletions) > n_dep:
+        self.stepper.account(time_s, st, code, pos_m, lane_ids, traced)
+        if pos_m is None and len(self.depletions) > n_dep:  # the place of a depletion
             new = self.depletions[n_dep:]
             pos = self.reader.positions([d["vehicle_id"] for d in new])
             for d, p in zip(new, pos.tolist()):
                 d["pos_m"] = p
                 self.table.depleted_pos_m[self._slot_of[d["vehicle_id"]]] = p
                 log_depletion(d)
-        return None
 
     def _advance(self, speed, traced):
         """Lane codes and positions after the step, reading only where they may have
@@ -723,30 +608,22 @@ class RoadLoadListener(EnergyBook):
         end = cs.col("lane_end")
         first = (-self.steps) % LANE_CHECK_EVERY
         idx, checked = self.stepper.advance(pos, speed, code, end, first, traced)
-        want_ids = traced is not None and traced.any()  # the trace rows' lane ids
-        read_code = None
         if checked.size:
             # the check: a vehicle short of its lane's end is where v·Δt put it; one
-            # that is not has its lane read too (and the rule below ends "on-change").
-            # Read in one call with the vehicles read again (idx, first), unless the
-            # trace wants their lane ids
-            both = idx.size > 0 and not want_ids
-            rows = np.concatenate((idx, checked)) if both else checked
-            r_code, r_pos = self._read_rows(rows, self.reader.lane_codes_at)
-            k = idx.size if both else 0
+            # that is not has its lane read too (and the rule below ends "on-change")
+            at = self._read_rows(checked, self.reader.positions)
             self.lane_checks += checked.size
-            off = self.stepper.strays(checked, r_pos[k:], pos)
+            off = self.stepper.strays(checked, at, pos)
             if off.size:
                 idx = np.union1d(idx, off)
-            elif both:
-                read_code, read_pos = r_code[:k], r_pos[:k]
         lane_ids = None
         if idx.size:
             ids = cs.ids
+            want_ids = traced is not None and traced.any()  # the trace rows' lane ids
             if want_ids:
                 read_ids, read_pos = self.reader.places([ids[i] for i in idx.tolist()])
                 read_code = self.lane_codes(read_ids)
-            elif read_code is None:
+            else:
                 read_code, read_pos = self._read_rows(idx, self.reader.lane_codes_at)
             self.lane_rereads += idx.size
             if not self.stepper.store_rereads(idx, code, pos, end, read_code, read_pos):
@@ -768,12 +645,15 @@ class RoadLoadListener(EnergyBook):
         return code, pos, lane_ids
 
     def _read_rows(self, rows, read):
-        """``read(ids, handles, rows)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
+        """``read(ids, handles)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
         or :meth:`~roadload.sim.adapter.StateReader.lane_codes_at`) of the compute set's
-        ``rows``: all the ids and handles are passed (the read fills the handles it finds,
-        and gathers the ids only where it has to)."""
+        ``rows``, with their handles gathered and scattered back (the read may find some)."""
         cs = self._cs
-        return read(cs.ids, cs.col("handle"), np.ascontiguousarray(rows, dtype=np.int64))
+        handles = cs.col("handle")
+        gathered = handles[rows]
+        out = read([cs.ids[i] for i in rows.tolist()], gathered)
+        handles[rows] = gathered
+        return out
 
     def _moves_as_predicted(self, code, pos, read_code, read_pos) -> bool:
         """The re-read lanes and positions are what SUMO's update allows: on the same
