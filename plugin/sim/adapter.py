@@ -395,14 +395,6 @@ def detach_listener(conn: Connection, listener_id: int) -> None:
     conn.api.removeStepListener(listener_id)
 
 
-def step_releases_gil(conn: Connection) -> bool:
-    """Whether :meth:`Connection.step` runs SUMO's step with Python's GIL released (libsumo
-    with :func:`direct`, see :func:`_step_function`), so that another thread can run
-    Python meanwhile."""
-    return (conn.backend == "libsumo" and direct(conn) is not None and callable(
-        getattr(getattr(conn.api, "_stepManager", None), "manageStepListeners", None)))
-
-
 def _step_function(conn: Connection):
     """What :meth:`Connection.step` calls: with libsumo and :func:`direct`, SUMO's C++
     step without the GIL followed by libsumo's own call of its step listeners (what

@@ -310,8 +310,8 @@ class CompiledStepper(NumpyStepper):
         if code is None:  # (depart_info read no places)
             handles = np.zeros(len(ids), dtype=np.int64)
             code, pos = lis.reader.lane_codes_at(ids, handles)
-        traced = np.array([v in lis.trace_ids for v in ids] if lis.trace_ids
-                          else [False] * len(ids), dtype=bool)
+        traced = (np.array([v in lis.trace_ids for v in ids], dtype=bool) if lis.trace_ids
+                  else np.zeros(len(ids), dtype=bool))
         cs, t, types = lis._cs, lis.table, lis._type_arrays
         n0 = cs.reserve(len(ids))
         c = cs.cols
@@ -526,9 +526,10 @@ class RoadLoadListener(EnergyBook):
         """Process the step that SUMO has just done. Returns True (stay attached)."""
         # SUMO labels a step's outputs (FCD, battery-output, depart times) with the time
         # at which the step began; getTime() already reports the next step's time.
-        time_s = float(self.conn.time_s()) - self.dt_s
-        self.time_s = time_s
         ev = self.reader.events()
+        now = ev.time_s if ev.time_s is not None else self.conn.time_s()
+        time_s = float(now) - self.dt_s
+        self.time_s = time_s
         if ev.arrived:
             self._close(ev.arrived, time_s, "arrived")
         if ev.teleport_start:
@@ -608,22 +609,30 @@ class RoadLoadListener(EnergyBook):
         end = cs.col("lane_end")
         first = (-self.steps) % LANE_CHECK_EVERY
         idx, checked = self.stepper.advance(pos, speed, code, end, first, traced)
+        want_ids = traced is not None and traced.any()  # the trace rows' lane ids
+        read_code = None
         if checked.size:
             # the check: a vehicle short of its lane's end is where v·Δt put it; one
-            # that is not has its lane read too (and the rule below ends "on-change")
-            at = self._read_rows(checked, self.reader.positions)
+            # that is not has its lane read too (and the rule below ends "on-change").
+            # Read in one call with the vehicles read again (idx, first), unless the
+            # trace wants their lane ids
+            both = idx.size > 0 and not want_ids
+            rows = np.concatenate((idx, checked)) if both else checked
+            r_code, r_pos = self._read_rows(rows, self.reader.lane_codes_at)
+            k = idx.size if both else 0
             self.lane_checks += checked.size
-            off = self.stepper.strays(checked, at, pos)
+            off = self.stepper.strays(checked, r_pos[k:], pos)
             if off.size:
                 idx = np.union1d(idx, off)
+            elif both:
+                read_code, read_pos = r_code[:k], r_pos[:k]
         lane_ids = None
         if idx.size:
             ids = cs.ids
-            want_ids = traced is not None and traced.any()  # the trace rows' lane ids
             if want_ids:
                 read_ids, read_pos = self.reader.places([ids[i] for i in idx.tolist()])
                 read_code = self.lane_codes(read_ids)
-            else:
+            elif read_code is None:
                 read_code, read_pos = self._read_rows(idx, self.reader.lane_codes_at)
             self.lane_rereads += idx.size
             if not self.stepper.store_rereads(idx, code, pos, end, read_code, read_pos):
@@ -645,15 +654,12 @@ class RoadLoadListener(EnergyBook):
         return code, pos, lane_ids
 
     def _read_rows(self, rows, read):
-        """``read(ids, handles)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
+        """``read(ids, handles, rows)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
         or :meth:`~roadload.sim.adapter.StateReader.lane_codes_at`) of the compute set's
-        ``rows``, with their handles gathered and scattered back (the read may find some)."""
+        ``rows``: all the ids and handles are passed (the read fills the handles it finds,
+        and gathers the ids only where it has to)."""
         cs = self._cs
-        handles = cs.col("handle")
-        gathered = handles[rows]
-        out = read([cs.ids[i] for i in rows.tolist()], gathered)
-        handles[rows] = gathered
-        return out
+        return read(cs.ids, cs.col("handle"), np.ascontiguousarray(rows, dtype=np.int64))
 
     def _moves_as_predicted(self, code, pos, read_code, read_pos) -> bool:
         """The re-read lanes and positions are what SUMO's update allows: on the same
