@@ -22,6 +22,8 @@ Parquet: SUMO writes FCD as Parquet when the file name ends in ``.parquet``
 (``--fcd-output fcd.parquet``); its columns are named like SUMO's ``xml2csv`` output
 (``timestep_time``, ``vehicle_speed``, ...). Tables with the plain attribute names
 (``time``, ``id``, ``speed``, ...) are read too, and so is CSV from ``xml2csv.py``.
+:func:`read_fcd_columns` (what ``roadload fcd`` reads with) takes a Parquet file as SUMO
+writes it straight into arrays, without pandas; :func:`read_fcd` gives a frame.
 
 Which rows count, as in the listener: a vehicle's first row (its insertion step) is
 not charged; nor is a row after a gap in its rows (it was teleporting) or a row whose
@@ -364,8 +366,6 @@ def _dictionary_codes(col, keep, rows=None):
 def _parquet_columns(table) -> FcdColumns | None:
     """:class:`FcdColumns` from a Parquet FCD's table (:func:`_read_parquet`); None when
     the table is not as SUMO writes it (:func:`read_fcd` then reads the file)."""
-    import pyarrow as pa
-
     std = {}
     for c in table.column_names:
         if VARIABLE_MAP[c] in std:  # two source columns for one name
@@ -408,7 +408,8 @@ def _parquet_columns(table) -> FcdColumns | None:
 
 def step_length(times: np.ndarray) -> float:
     """The step length of an FCD: the smallest positive difference between its times. [s]"""
-    u = np.unique(times)
+    u = np.sort(np.asarray(times, dtype=float))
+    u = u[np.r_[True, u[1:] != u[:-1]]] if u.size else u  # (np.unique imports numpy.ma)
     d = np.diff(u)
     d = d[d > 1e-9]
     if d.size == 0:
