@@ -240,7 +240,7 @@ class EnergyBook:
             return None
         slots = self.table.take(len(keep))
         self._ensure_capacity()
-        each = not isinstance(time_s, (float, int))  # (np.ndim costs 1 µs a call)
+        each = not isinstance(time_s, (float, int, np.number))  # (np.ndim: 1 µs a call)
         for k, slot in zip(keep, slots):
             vid = ids[k]
             self._slot_of[vid] = slot
