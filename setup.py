@@ -61,7 +61,9 @@ class BuildKernel(build_ext):
 EXTENSIONS = [Extension(AOT, sources=[])]
 if sys.platform.startswith("linux"):  # libsumo's C++ names as g++/libstdc++ spell them
     EXTENSIONS.append(Extension(READS, sources=["plugin/sim/_sumo_direct.cpp"], language="c++",
-                                extra_compile_args=["-std=c++17", "-O2"], libraries=["dl"],
+                                # (no fused multiply-add: read_advance is SUMO's v·Δt)
+                                extra_compile_args=["-std=c++17", "-O2", "-ffp-contract=off"],
+                                libraries=["dl"],
                                 optional=True))
 
 setup(ext_modules=EXTENSIONS, cmdclass={"build_ext": BuildKernel})

@@ -526,14 +526,16 @@ def numba_costs(cfg: Path, end: float, out_dir: Path) -> dict:
 # ------------------------------------------------------------------ ab
 
 
-def ab_reads(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
-    """The listener reading SUMO's vehicle objects (A) against libsumo's public C++
-    functions (B), in one run, in blocks of four steps (A B B A or B A A B at random);
-    the listener's time against SUMO's step for each, over the steps with at least
-    ``min_vehicles`` computed. In B steps the module's clock of reads is kept going (a
-    read of no vehicle, untimed), as in a run that reads every step: otherwise the first
-    A step after a B block finds SUMO's time moved by two steps and looks every vehicle
-    up again."""
+def ab_reads(cfg: Path, end: float, min_vehicles: int = 300, variant: str = "objects") -> dict:
+    """Two ways of the listener's step in one run, in blocks of four steps (A B B A or
+    B A A B at random); the listener's time against SUMO's step for each, over the steps
+    with at least ``min_vehicles`` computed. ``variant="objects"``: reading SUMO's vehicle
+    objects (A, as a run does) against libsumo's public C++ functions (B); in B steps
+    the module's clock of reads is kept going (a read of no vehicle, untimed), as in a
+    run that reads every step: otherwise the first A step after a B block finds SUMO's
+    time moved by two steps and looks every vehicle up again. ``variant="advance"``:
+    the speeds and the lane tracking in one pass over the objects (A, as a run does,
+    ``StateReader.read_advance``) against the separate reads and compiled loops (B)."""
     sys.path.insert(0, str(ROOT))
     import numpy as np
 
@@ -560,13 +562,15 @@ def ab_reads(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
                 flip = bool(rng.integers(2))
             a = (k % 4 in (0, 3)) != flip
             k += 1
-            reader._read_speeds = objects if a else None
+            if variant == "objects":
+                reader._read_speeds = objects if a else None
+            lis.reads_advance = a
             t0 = pc()
             conn.step()
             t1 = pc()
             lis.step()
             t2 = pc()
-            if not a:
+            if not a and variant == "objects":
                 mod.read_lanes_at(no_ids, no_int, no_int, no_float, reader._epoch, reader._token)
             if lis._cs.n >= min_vehicles:
                 lis_t[a].append(t2 - t1)
@@ -575,7 +579,8 @@ def ab_reads(cfg: Path, end: float, min_vehicles: int = 300) -> dict:
     finally:
         conn.close()
     out = {}
-    for a, name in ((True, "objects"), (False, "public")):
+    names = ("objects", "public") if variant == "objects" else ("one pass", "separate")
+    for a, name in zip((True, False), names):
         li, su = np.asarray(lis_t[a]), np.asarray(sumo_t[a])
         out[name] = {"steps": int(li.size), "listener_ms": 1e3 * float(li.mean()),
                      "sumo_ms": 1e3 * float(su.mean()), "share": float(li.sum() / su.sum())}
@@ -600,6 +605,8 @@ def main(argv=None) -> int:
     ap.add_argument("--paired", action="store_true",
                     help="run and grid: each kind at the same time as A, one per core "
                          "(the two see the host's load at the same moment)")
+    ap.add_argument("--ab", choices=("objects", "advance"), default="objects",
+                    help="ab: what A and B are (see ab_reads)")
     a = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench-command-"))
     try:
@@ -623,7 +630,7 @@ def main(argv=None) -> int:
         elif a.mode == "fcd":
             res = bench_fcd(cfg, end, a.pairs, tmp)
         elif a.mode == "ab":
-            res = ab_reads(cfg, end)
+            res = ab_reads(cfg, end, variant=a.ab)
         else:
             res = profile(cfg, end, tmp)
             res["numba"] = numba_costs(cfg, end, tmp)

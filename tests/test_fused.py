@@ -306,15 +306,21 @@ def test_departures_open_and_join_as_the_numpy_path_does(seen, fused):
         z = np.empty(3)
         fused.elevations(code, pos, ref._lane_rows, ref._piece_rows, z)
         t.z_prev_m[slots] = z
-    # the compiled pass
+    # the compiled pass: the reader writes speeds, places and handles into the next rows
+    # (StateReader.depart_into), open_join completes them, the listener sets the traced
     t, c = tables[1], sets[1]
     n0 = c.reserve(3)
     cols = c.cols
-    fused.open_join(slots, tix, speed, code, pos, traced, n0, t.floats, t.ints, t.active,
-                    t.depleted, t.FRESH_FLOATS, t.FRESH_INTS, cap, init, slot_types[1],
-                    cols["slot"], cols["vtype"], cols["last_speed"], cols["traced"],
-                    cols["lane_code"], cols["lane_pos"], cols["lane_end"], lane_end, seen,
-                    ref._lane_rows, ref._piece_rows)
+    rows = slice(n0, n0 + 3)
+    cols["last_speed"][rows], cols["lane_code"][rows], cols["lane_pos"][rows] = speed, code, pos
+    cols["handle"][rows] = 0
+    cols["traced"][rows] = True  # (what a gone vehicle left there)
+    fused.open_join(slots, tix, n0, t.floats, t.ints, t.active, t.depleted, t.FRESH_FLOATS,
+                    t.FRESH_INTS, cap, init, slot_types[1], cols["slot"], cols["vtype"],
+                    cols["traced"], cols["lane_code"], cols["lane_pos"], cols["lane_end"],
+                    lane_end, seen, ref._lane_rows, ref._piece_rows)
+    assert not cols["traced"][rows].any()
+    cols["traced"][rows] = traced
     c.extend(["p", "q", "r"])
     a, b = tables
     assert_array_equal(a.floats, b.floats)
@@ -388,6 +394,34 @@ def test_tracked_lanes_and_positions_are_sumos():
     assert lis.lane_reads == "on-change" and checked[0] > 20_000
     assert wrong == []
     assert lis.lane_predictions > 100  # the check covered junction lanes left without a read
+
+
+@pytest.mark.sumo
+def test_one_pass_over_the_vehicle_objects_tracks_lanes_as_the_separate_loops_do():
+    """The speeds and the lane tracking in one pass over SUMO's vehicle objects
+    (StateReader.read_advance, the default) against the separate reads and compiled
+    loops (advance_positions, strays, check_rereads): hilltown traffic, the same
+    totals, edge tables and lane reads to the bit."""
+    from pathlib import Path
+
+    from roadload.sim.runner import RunOptions, run
+
+    def separate(lis, time_s):
+        lis.reads_advance = False  # (set after the first step, before any vehicle is computed)
+
+    cfg = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown" / "hilltown.sumocfg"
+    one, two = (run(RunOptions(config=cfg, end_s=300.0, hooks=hooks, progress=False))
+                for hooks in ((), (separate,)))
+    a, b = one.listener, two.listener
+    assert a.reads_advance and a.reader.advances and not b.reads_advance
+    counts = [(x.lane_rereads, x.lane_checks, x.lane_predictions) for x in (a, b)]
+    assert counts[0] == counts[1] and min(counts[0]) > 50, counts
+    (ma, ta), (mb, tb) = a.vehicle_totals(), b.vehicle_totals()
+    assert ma == mb and len(ma) > 100
+    for k in ta:
+        assert_array_equal(ta[k], tb[k], err_msg=k)
+    assert_array_equal(a.edges.floats, b.edges.floats)
+    assert_array_equal(a.edges.traversals, b.edges.traversals)
 
 
 @pytest.mark.sumo

@@ -401,38 +401,116 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown):
 
 
 @pytest.mark.sumo
+def test_one_pass_read_and_advance_tracks_sumos_lanes_and_refuses_bad_arguments(hilltown):
+    """read_advance over 60 steps of hilltown (0.2 s) from the lanes and positions read once:
+    every vehicle's tracked position and edge are SUMO's after each step (lanes read
+    again near their ends, every 7th position checked); the period and the lane tables
+    are checked; an unknown vehicle raises SUMO's error before any position moved (the
+    listener then closes it and reads again)."""
+    from roadload.sim import _sumo_direct
+
+    conn = hilltown
+    reader = object_reader(conn)
+    lanes = [lane for lane in conn.api.lane.getIDList() if not lane.startswith(":")]
+    code_of = {lane: k for k, lane in enumerate(lanes)}
+    reader.bind_lanes(code_of)
+    edge_ids = sorted({lane.rsplit("_", 1)[0] for lane in lanes})
+    edge = np.array([edge_ids.index(lane.rsplit("_", 1)[0]) for lane in lanes] + [-1])
+    length = np.array([conn.api.lane.getLength(lane) for lane in lanes])
+    ends = np.append(length - 0.001, -np.inf)
+    rules = adapter.LaneRules(np.full(len(lanes), -1, np.int64), length, ends, edge, 7,
+                              0.001, 1e-6)
+    rows, _ = read_along(conn, reader, 60, seed=3)
+    code, pos = reader.lane_codes_at(rows.ids, rows.handles)
+    end = ends[code]
+    v = conn.api.vehicle
+    dt = conn.step_length_s()
+    checks = rereads = 0
+    for step in range(60):
+        conn.step()
+        present = set(v.getIDList())
+        keep = [k for k, i in enumerate(rows.ids) if i in present]
+        rows.ids, rows.handles = [rows.ids[k] for k in keep], rows.handles[keep]
+        code, pos, end = code[keep], pos[keep], end[keep]
+        state, done = reader.read_advance(rows.ids, rows.handles, pos, code, end, dt,
+                                          step % 7, rules)
+        assert done.ok and done.moved == 0
+        checks, rereads = checks + done.checks, rereads + done.rereads
+        assert_array_equal(state.speed_mps, [v.getSpeed(i) for i in rows.ids])
+        assert_array_equal(pos, [v.getLanePosition(i) for i in rows.ids])
+        real = [code_of.get(v.getLaneID(i), -1) for i in rows.ids]
+        assert_array_equal(edge[code], edge[real])  # (a sideways change is not seen)
+    assert len(rows.ids) > 5 and checks > 20 and rereads > 5
+    n, m = len(rows.ids), len(lanes)
+    args = [rows.ids, rows.handles, np.empty(n), pos, code, end, 0, 0, 1.0, 0]
+    succ = rules.successor
+    with pytest.raises(ValueError, match="every"):
+        _sumo_direct.read_advance(*args, 0, 0.001, 1e-6, succ, length, ends, edge)
+    with pytest.raises(ValueError, match="one entry per lane code"):
+        _sumo_direct.read_advance(*args, 7, 0.001, 1e-6, succ, length, ends[:m], edge)
+    pos = np.append(pos, 0.0)
+    before = pos.copy()
+    with pytest.raises(conn.api.TraCIException, match="not known"):
+        reader.read_advance(rows.ids + ["no-such-car"], np.append(rows.handles, 0), pos,
+                            np.append(code, 0), np.append(end, 0.0), 1.0, 0, rules)
+    assert_array_equal(pos, before)
+
+
+@pytest.mark.sumo
 def test_departure_info_in_one_call_is_libsumos(hilltown):
-    """Every vehicle that departs in 400 s of hilltown: vType, route id and the first and
-    last edge of its route as libsumo's Python getters give them, and with the places
-    (through the vehicle objects, in the same call) its lane code, position and a handle
-    that reads its speed; the step's id lists (departed, arrived, teleports) in one call
-    as libsumo's."""
+    """Every vehicle that departs in 400 s of hilltown (their own routes, and one added on
+    a named route): vType and route key (route_key of libsumo's getRouteID and getRoute),
+    the same through the module and through SWIG's getters; with the places (through
+    the vehicle objects, in the same call, written at the rows asked for) its lane code,
+    position and a handle that reads its speed; the step's id lists (departed, arrived,
+    teleports) in one call as libsumo's."""
     from roadload.sim import _sumo_direct
 
     conn = hilltown
     reader = adapter.StateReader(conn)
     objects = object_reader(conn)
+    swig_conn = adapter.Connection(conn.api, conn.backend, conn.log_path, None)
+    swig_conn._direct = None  # libsumo's Python getters only
+    swig = adapter.StateReader(swig_conn)
     lanes = [lane for lane in conn.api.lane.getIDList() if not lane.startswith(":")]
     code_of = {lane: k for k, lane in enumerate(sorted(lanes))}
     objects.bind_lanes(code_of)
     v = conn.api.vehicle
     departed = arrived = 0
+    keys = set()
+    added = False
     while conn.running():
         conn.step()
         ids = list(conn.api.simulation.getDepartedIDList())
+        if ids and not added:
+            conn.add_route("r_named", v.getRoute(ids[0]))
+            conn.add_vehicle("named_0", "r_named", v.getTypeID(ids[0]))
+            added = True
         info = reader.depart_info(ids)
         assert info.type_ids == [v.getTypeID(i) for i in ids]
-        assert info.route_ids == [v.getRouteID(i) for i in ids]
-        assert info.first_edges == [v.getRoute(i)[0] for i in ids]
-        assert info.last_edges == [v.getRoute(i)[-1] for i in ids]
+        assert info.route_keys == [adapter.route_key(v.getRouteID(i), v.getRoute(i))
+                                   for i in ids]
+        by_swig = swig.depart_info(ids)
+        assert by_swig[:2] == info[:2]
+        assert_array_equal(by_swig.speeds, info.speeds)
         assert_array_equal(info.speeds, [v.getSpeed(i) for i in ids])
         assert info.lane_codes is None
+        keys.update(info.route_keys)
         placed = objects.depart_info(ids, places=True)
-        assert placed[:4] == info[:4]
+        assert placed[:2] == info[:2]
         assert_array_equal(placed.speeds, info.speeds)
         assert_array_equal(placed.lane_codes, [code_of.get(v.getLaneID(i), -1) for i in ids])
         assert_array_equal(placed.lane_pos_m, [v.getLanePosition(i) for i in ids])
         assert (placed.handles != 0).all()
+        # into the rows 3, 4, ... of longer arrays, as the listener's compute set
+        n = len(ids) + 5
+        cols = (np.full(n, 7, np.int64), np.full(n, 7, np.int64), np.full(n, 7.0),
+                np.full(n, 7.0))
+        assert objects.depart_into(ids, *cols, 3) == tuple(info[:2])
+        for col, want in zip(cols, (placed.handles, placed.lane_codes, placed.lane_pos_m,
+                                    placed.speeds)):
+            assert_array_equal(col[3:3 + len(ids)], want)
+            assert (col[:3] == 7).all() and (col[3 + len(ids):] == 7).all()
         rows = Rows()
         rows.ids, rows.handles = list(ids), placed.handles.copy()
         assert_array_equal(read_speeds(objects, rows), info.speeds)
@@ -446,6 +524,7 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
         assert objects.events().time_s == conn.api.simulation.getTime()
         arrived += len(ev.arrived)
     assert departed > 30 and arrived > 10
+    assert "r_named" in keys and any(k.count("->") == 1 for k in keys)
     with pytest.raises(conn.api.TraCIException, match="not known"):
         _sumo_direct.depart_info(["no-such-car"])
     with pytest.raises(TypeError):

@@ -466,17 +466,18 @@ def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, 
 
 
 @_jit
-def open_join(slots, tix, speed, code, pos, traced, n0,
+def open_join(slots, tix, n0,
               sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type,
-              cs_slot, cs_vtype, cs_last, cs_traced, cs_code, cs_pos, cs_end, end_by_code,
+              cs_slot, cs_vtype, cs_traced, cs_code, cs_pos, cs_end, end_by_code,
               seen, lanes, pieces):
     """Departed vehicles, in one pass: each slot's rows made fresh with its vType's
-    battery (:meth:`roadload.physics.accounting.SlotTable.reset`), the vehicle appended to the
-    listener's compute set at ``n0`` on (``_ComputeSet.add``: slot, vType, speed, trace
-    flag, lane code, lane position and the position from which its lane is read again,
-    ``end_by_code[code]``) and, with ``seen``, the road's elevation under it kept as
-    the start of its first counted climb (:meth:`roadload.sim.book.EnergyBook.seen_at`).
-    Battery [Wh], speeds [m/s], lane positions [m]."""
+    battery (:meth:`roadload.physics.accounting.SlotTable.reset`), and its row ``n0 + k``
+    of the listener's compute set, where the reader has written its lane code, lane
+    position, speed and handle, completed (``_ComputeSet.add``: slot, vType, no trace
+    flag, and the position from which its lane is read again, ``end_by_code[code]``)
+    and, with ``seen``, the road's elevation under it kept as the start of its first
+    counted climb (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
+    positions [m]."""
     for k in range(slots.shape[0]):
         s = slots[k]
         t = tix[k]
@@ -491,16 +492,13 @@ def open_join(slots, tix, speed, code, pos, traced, n0,
         sf[s, _CHARGE] = initial_wh[t]
         slot_type[s] = t
         j = n0 + k
-        c = code[k]
+        c = cs_code[j]
         cs_slot[j] = s
         cs_vtype[j] = t
-        cs_last[j] = speed[k]
-        cs_traced[j] = traced[k]
-        cs_code[j] = c
-        cs_pos[j] = pos[k]
+        cs_traced[j] = False
         cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
         if seen:
-            sf[s, _Z_PREV] = _road_at(c, pos[k], lanes, pieces, -1)[3]
+            sf[s, _Z_PREV] = _road_at(c, cs_pos[j], lanes, pieces, -1)[3]
 
 
 @_jit

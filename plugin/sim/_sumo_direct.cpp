@@ -510,6 +510,20 @@ bool object_read_start(PyObject* ids, PyObject* handles_obj, Buffer& handles) {
                                   "handles");
 }
 
+// out[i] = the speed of ids[i] through the vehicle objects (for_each_vehicle), the state
+// changes v consumed. False with a Python error where SUMO raised; the rows after it
+// then still need the changes, which are given back.
+bool speeds_of(PyObject* ids, Py_ssize_t n, long long* handles, Validity& v, double* out) {
+    if (for_each_vehicle(
+            ids, n, handles, v,
+            [&](Py_ssize_t i, const void* veh) { out[i] = object_speed(veh); },
+            [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); }))
+        return true;
+    std::lock_guard<std::mutex> lock(touched_mutex);
+    touched.insert(touched.end(), v.gone.begin(), v.gone.end());
+    return false;
+}
+
 // read_speeds(ids, handles, out, epoch, token) -> epoch: out[i] = the speed of ids[i]
 // (libsumo::Vehicle::getSpeed), through the vehicle object kept in handles[i] where it is
 // valid (see the notes at the top), else looked up by ids[i] and kept. handles are all
@@ -527,18 +541,10 @@ PyObject* read_speeds(PyObject*, PyObject* args) {
     if (!object_read_start(ids, handles_obj, handles)) return nullptr;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
     if (!out_buf.get<double>(out_obj, "d", n, "out")) return nullptr;
-    double* out = out_buf.data<double>();
     Validity v;
-    if (!validity(their_epoch, token, true, v)) return nullptr;
-    if (!for_each_vehicle(
-            ids, n, handles.data<long long>(), v,
-            [&](Py_ssize_t i, const void* veh) { out[i] = object_speed(veh); },
-            [&](Py_ssize_t i, const std::string& id) { out[i] = getters[0](id); })) {
-        // SUMO raised part way: the rows after it still need the changes
-        std::lock_guard<std::mutex> lock(touched_mutex);
-        touched.insert(touched.end(), v.gone.begin(), v.gone.end());
+    if (!validity(their_epoch, token, true, v) ||
+        !speeds_of(ids, n, handles.data<long long>(), v, out_buf.data<double>()))
         return nullptr;
-    }
     return PyLong_FromLongLong(epoch);
 }
 
@@ -616,6 +622,154 @@ PyObject* read_lanes_at(PyObject*, PyObject* args) {
     Py_RETURN_NONE;
 }
 
+// read_advance(ids, handles, speeds, pos, codes, ends, epoch, token, dt, first, every,
+//              margin, tol, successor, length, end_by_code, code_edge)
+//     -> (epoch, moved, checks, rereads, ok)
+// read_speeds() into speeds, and the lane tracking of the listener's lane_reads="on-change"
+// for the same rows while their vehicle objects are at hand: the rules of
+// roadload.physics.kernel.advance_positions, strays and check_rereads in one pass, with the
+// lanes and positions that they need read as read_lanes_at reads them. Per row i (pos,
+// codes, ends: the caller's lane position [m], lane code and the position from which the
+// lane is read again [m]):
+//   - pos[i] += speeds[i] * dt (SUMO's Euler update, bit for bit: no contraction);
+//   - a vehicle at or past ends[i] whose lane c has a single successor (successor[c] >= 0)
+//     and whose position passed the lane's length[c], short of the successor's
+//     end_by_code, is moved on to it at pos - length[c] (counted in moved); any other at
+//     or past ends[i] has its lane and position read again;
+//   - of the others, every every-th row from first has its position read (counted in
+//     checks), and its lane read again too where the position is off the advanced one by
+//     more than tol;
+//   - the lanes and positions read again (rereads) are stored in codes, pos and ends
+//     (ends = end_by_code of the lane; the last entry for an unknown lane) if each is
+//     what SUMO's update allows: on the same edge (code_edge) the advanced position
+//     itself (within tol), on another the advanced position less at least the old edge's
+//     shortest lane (end_by_code + margin); else nothing is stored and ok is False.
+// successor and length are per lane code, end_by_code and code_edge per lane code with
+// a last entry for code -1. The speeds are read first (SUMO's error as read_speeds raises
+// it, before any position moved); epoch as read_speeds returns it.
+PyObject* read_advance(PyObject*, PyObject* args) {
+    PyObject *ids, *handles_obj, *speeds_obj, *pos_obj, *codes_obj, *ends_obj;
+    PyObject *successor_obj, *length_obj, *end_by_code_obj, *code_edge_obj;
+    long long their_epoch, token;
+    double dt, margin, tol;
+    Py_ssize_t first, every;
+    if (!PyArg_ParseTuple(args, "OOOOOOLLdnnddOOOO", &ids, &handles_obj, &speeds_obj,
+                          &pos_obj, &codes_obj, &ends_obj, &their_epoch, &token, &dt, &first,
+                          &every, &margin, &tol, &successor_obj, &length_obj,
+                          &end_by_code_obj, &code_edge_obj))
+        return nullptr;
+    if (every < 1) {
+        PyErr_SetString(PyExc_ValueError, "every must be >= 1");
+        return nullptr;
+    }
+    Buffer handles_buf, speeds_buf, pos_buf, codes_buf, ends_buf;
+    Buffer successor_buf, length_buf, end_by_code_buf, code_edge_buf;
+    if (!object_read_start(ids, handles_obj, handles_buf)) return nullptr;
+    const Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
+    if (!speeds_buf.get<double>(speeds_obj, "d", n, "speeds") ||
+        !pos_buf.get<double>(pos_obj, "d", n, "pos") ||
+        !codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
+        !ends_buf.get<double>(ends_obj, "d", n, "ends") ||
+        !successor_buf.get<long long>(successor_obj, "qlL", 0, "successor") ||
+        !length_buf.get<double>(length_obj, "d", 0, "length") ||
+        !end_by_code_buf.get<double>(end_by_code_obj, "d", 1, "end_by_code") ||
+        !code_edge_buf.get<long long>(code_edge_obj, "qlL", 1, "code_edge"))
+        return nullptr;
+    const Py_ssize_t n_lanes = successor_buf.view.len / 8;
+    const Py_ssize_t n_ends = end_by_code_buf.view.len / 8;
+    if (length_buf.view.len / 8 != n_lanes || n_ends != n_lanes + 1 ||
+        code_edge_buf.view.len / 8 != n_lanes + 1) {
+        PyErr_SetString(PyExc_ValueError, "successor and length need one entry per lane code, "
+                        "end_by_code and code_edge one more");
+        return nullptr;
+    }
+    long long* handles = handles_buf.data<long long>();
+    double* speeds = speeds_buf.data<double>();
+    double* pos = pos_buf.data<double>();
+    long long* codes = codes_buf.data<long long>();
+    double* ends = ends_buf.data<double>();
+    const long long* successor = successor_buf.data<long long>();
+    const double* length = length_buf.data<double>();
+    const double* end_by_code = end_by_code_buf.data<double>();
+    const long long* code_edge = code_edge_buf.data<long long>();
+    Validity v;
+    if (!validity(their_epoch, token, true, v) || !speeds_of(ids, n, handles, v, speeds))
+        return nullptr;
+    // every MSVehicle's handle is valid now; a row with handle 0 is read by id
+    PyObject** items = PySequence_Fast_ITEMS(ids);
+    auto lane_of_row = [&](Py_ssize_t i, long long& code, double& at) -> bool {
+        if (handles[i]) {
+            object_lane(reinterpret_cast<const void*>(handles[i]), code, at);
+            return true;
+        }
+        Py_ssize_t len;
+        const char* s = PyUnicode_AsUTF8AndSize(items[i], &len);
+        if (!s) return false;
+        lane_by_id(std::string(s, static_cast<size_t>(len)), code, at);
+        return true;
+    };
+    std::vector<Py_ssize_t> rows;
+    std::vector<long long> read_codes;
+    std::vector<double> read_pos;
+    Py_ssize_t moved = 0, checks = 0;
+    Py_ssize_t next_check = first < 0 ? 0 : first;
+    try {
+        for (Py_ssize_t i = 0; i < n; ++i) {
+            const double p = pos[i] + speeds[i] * dt;  // (built with -ffp-contract=off)
+            pos[i] = p;
+            bool reread = false;
+            if (p >= ends[i]) {
+                const long long c = codes[i];
+                const long long nxt = 0 <= c && c < n_lanes ? successor[c] : -1;
+                if (nxt >= 0 && p > length[c] && p - length[c] < end_by_code[nxt]) {
+                    codes[i] = nxt;
+                    pos[i] = p - length[c];
+                    ends[i] = end_by_code[nxt];
+                    ++moved;
+                } else {
+                    reread = true;
+                }
+            }
+            const bool rotating = i == next_check;
+            if (rotating) next_check += every;
+            if (!reread && !rotating) continue;
+            long long code;
+            double at;
+            if (!lane_of_row(i, code, at)) return nullptr;
+            if (!reread) {  // the check
+                ++checks;
+                if (!(std::abs(at - pos[i]) > tol)) continue;
+            }
+            rows.push_back(i);
+            read_codes.push_back(code);
+            read_pos.push_back(at);
+        }
+    } catch (const std::exception& e) {
+        PyErr_SetString(sumo_error ? sumo_error : PyExc_RuntimeError, e.what());
+        return nullptr;
+    }
+    // check_rereads: all, before any is stored
+    bool ok = true;
+    for (size_t k = 0; k < rows.size() && ok; ++k) {
+        const long long c = codes[rows[k]], rc = read_codes[k];
+        if (c < 0 || rc < 0 || c >= n_lanes || rc >= n_lanes) continue;
+        if (code_edge[c] == code_edge[rc])
+            ok = !(std::abs(read_pos[k] - pos[rows[k]]) > tol);
+        else
+            ok = !(read_pos[k] > pos[rows[k]] - (end_by_code[c] + margin) + tol);
+    }
+    if (ok) {
+        for (size_t k = 0; k < rows.size(); ++k) {
+            const long long rc = read_codes[k];
+            codes[rows[k]] = rc;
+            pos[rows[k]] = read_pos[k];
+            ends[rows[k]] = 0 <= rc && rc < n_lanes ? end_by_code[rc] : end_by_code[n_lanes];
+        }
+    }
+    return Py_BuildValue("(LnnnO)", epoch, moved, checks,
+                         static_cast<Py_ssize_t>(rows.size()), ok ? Py_True : Py_False);
+}
+
 // bind_lanes(lane_ids) -> None: the lane codes of read_lanes (code = index in lane_ids;
 // empty names bind nothing).
 PyObject* bind_lanes(PyObject*, PyObject* args) {
@@ -674,13 +828,23 @@ PyObject* py_str(const std::string& value) {
                                 "surrogateescape");
 }
 
-// depart_info(ids) -> (type ids, route ids, first edges, last edges): lists of str, of
-// libsumo's getTypeID and getRouteID and of the first and last edge of getRoute ("" for
-// an empty route), without a Python string for every edge of every route.
+// The report's route key of vehicle id: libsumo's getRouteID, but for a route of the
+// vehicle's own (SUMO's "!" + id: a trip's, or a route given inside the vehicle; or none)
+// the first and last edge of getRoute as "first->last" ("" for an empty route).
+std::string route_key(const std::string& id) {
+    std::string route = route_id_of(id);
+    if (!route.empty() && route[0] != '!') return route;
+    const std::vector<std::string> edges = route_of(id);
+    return edges.empty() ? std::string("->") : edges.front() + "->" + edges.back();
+}
+
+// depart_info(ids) -> (type ids, route keys): lists of str, of libsumo's getTypeID and of
+// route_key(), without a Python string for every edge of every route.
 //
-// depart_info(ids, handles, codes, pos, speeds, epoch, token) -> the same, and, through the
-// vehicle objects, each vehicle's handle, lane code, lane position and speed (the
-// departures' reads in one call; the handles are found, none is taken as given).
+// depart_info(ids, handles, codes, pos, speeds, epoch, token[, row]) -> the same, and,
+// through the vehicle objects, each vehicle's handle, lane code, lane position and speed
+// written at rows row, row + 1, ... (0 by default) of the buffers (the departures' reads
+// in one call; the handles are found, none is taken as given).
 PyObject* depart_info(PyObject*, PyObject* args) {
     PyObject* ids;
     PyObject* handles_obj = nullptr;
@@ -688,14 +852,19 @@ PyObject* depart_info(PyObject*, PyObject* args) {
     PyObject* pos_obj = nullptr;
     PyObject* speeds_obj = nullptr;
     long long their_epoch = 0, token = 0;
-    if (!PyArg_ParseTuple(args, "O|OOOOLL", &ids, &handles_obj, &codes_obj, &pos_obj,
-                          &speeds_obj, &their_epoch, &token))
+    Py_ssize_t row = 0;
+    if (!PyArg_ParseTuple(args, "O|OOOOLLn", &ids, &handles_obj, &codes_obj, &pos_obj,
+                          &speeds_obj, &their_epoch, &token, &row))
         return nullptr;
     if (!type_of || !route_id_of || !route_of) {
         PyErr_SetString(PyExc_RuntimeError, "not bound");
         return nullptr;
     }
     if (!check_ids(ids)) return nullptr;
+    if (row < 0) {
+        PyErr_SetString(PyExc_ValueError, "row must be >= 0");
+        return nullptr;
+    }
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
     // the object reads: all four buffers, or none
     Buffer handles_buf, codes_buf, pos_buf, speeds_buf;
@@ -706,19 +875,23 @@ PyObject* depart_info(PyObject*, PyObject* args) {
             return nullptr;
         }
         Validity v;  // keeps the module's clock, lanes and listener current
-        if (!object_read_start(ids, handles_obj, handles_buf) ||
-            !codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
-            !pos_buf.get<double>(pos_obj, "d", n, "pos") ||
-            !speeds_buf.get<double>(speeds_obj, "d", n, "speeds") ||
+        if (!have_objects || getters.empty()) {
+            PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
+            return nullptr;
+        }
+        if (!handles_buf.get<long long>(handles_obj, "qlL", row + n, "handles") ||
+            !codes_buf.get<long long>(codes_obj, "qlL", row + n, "codes") ||
+            !pos_buf.get<double>(pos_obj, "d", row + n, "pos") ||
+            !speeds_buf.get<double>(speeds_obj, "d", row + n, "speeds") ||
             !validity(their_epoch, token, false, v))
             return nullptr;
     }
-    long long* handles = places ? handles_buf.data<long long>() : nullptr;
-    long long* codes = places ? codes_buf.data<long long>() : nullptr;
-    double* pos = places ? pos_buf.data<double>() : nullptr;
-    double* speeds = places ? speeds_buf.data<double>() : nullptr;
-    PyObject* lists[4] = {PyList_New(n), PyList_New(n), PyList_New(n), PyList_New(n)};
-    bool ok = lists[0] && lists[1] && lists[2] && lists[3];
+    long long* handles = places ? handles_buf.data<long long>() + row : nullptr;
+    long long* codes = places ? codes_buf.data<long long>() + row : nullptr;
+    double* pos = places ? pos_buf.data<double>() + row : nullptr;
+    double* speeds = places ? speeds_buf.data<double>() + row : nullptr;
+    PyObject* lists[2] = {PyList_New(n), PyList_New(n)};
+    bool ok = lists[0] && lists[1];
     auto put = [&](int k, Py_ssize_t i, const std::string& value) {
         PyObject* str = py_str(value);
         if (!str) return false;
@@ -729,11 +902,7 @@ PyObject* depart_info(PyObject*, PyObject* args) {
     if (ok) {
         ok = for_each_id(ids, [&](Py_ssize_t i, const std::string& id) {
             if (!put_ok) return;
-            const std::vector<std::string> edges = route_of(id);
-            static const std::string none;
-            put_ok = put(0, i, type_of(id)) && put(1, i, route_id_of(id)) &&
-                     put(2, i, edges.empty() ? none : edges.front()) &&
-                     put(3, i, edges.empty() ? none : edges.back());
+            put_ok = put(0, i, type_of(id)) && put(1, i, route_key(id));
             if (!places) return;
             const void* veh = object_of(id);
             handles[i] = reinterpret_cast<long long>(veh);
@@ -751,7 +920,7 @@ PyObject* depart_info(PyObject*, PyObject* args) {
         if (!PyErr_Occurred()) PyErr_NoMemory();
         return nullptr;
     }
-    return Py_BuildValue("(NNNN)", lists[0], lists[1], lists[2], lists[3]);
+    return Py_BuildValue("(NN)", lists[0], lists[1]);
 }
 
 // A new Python list of the strings (NULL with a Python error).
@@ -843,13 +1012,17 @@ PyMethodDef methods[] = {
      "read_lanes_at(ids, handles, codes, pos, epoch, token[, rows]): read_lanes through "
      "the kept vehicle objects (with rows, a writable int64 array: of ids[rows], ids and "
      "handles being all the caller's rows)"},
+    {"read_advance", read_advance, METH_VARARGS,
+     "read_advance(ids, handles, speeds, pos, codes, ends, epoch, token, dt, first, every, "
+     "margin, tol, successor, length, end_by_code, code_edge) -> (epoch, moved, checks, "
+     "rereads, ok): read_speeds and the lane tracking of lane_reads='on-change' in one pass"},
     {"bind_lanes", bind_lanes, METH_VARARGS,
      "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},
     {"read_lanes", read_lanes, METH_VARARGS,
      "read_lanes(ids, codes, pos): each vehicle's lane code (-1: unknown) and position"},
     {"depart_info", depart_info, METH_VARARGS,
-     "depart_info(ids[, handles, codes, pos, speeds, epoch, token]) -> (type ids, route "
-     "ids, first edges, last edges)"},
+     "depart_info(ids[, handles, codes, pos, speeds, epoch, token[, row]]) -> (type ids, "
+     "route keys)"},
     {"events", events, METH_NOARGS,
      "events() -> (departed, arrived, starting teleport, ending teleport) id lists, and "
      "SUMO's time (None without the vehicle objects)"},

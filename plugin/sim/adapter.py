@@ -438,20 +438,55 @@ class VehicleState(NamedTuple):
     slope_deg: np.ndarray | None
 
 
+class LaneRules(NamedTuple):
+    """The lane tracking's tables for :meth:`StateReader.read_advance` (the listener's
+    ``lane_reads="on-change"``): per lane code its single successor (−1: none), its
+    length [m]; per lane code and a last entry for code −1, the position from which a
+    vehicle's lane is read again [m] and the lane's edge code; the rotating check's
+    period, the margin before a lane's end [m] and the tolerance of a position [m]."""
+
+    successor: np.ndarray
+    length_m: np.ndarray
+    end_by_code_m: np.ndarray
+    code_edge: np.ndarray
+    every: int
+    margin_m: float
+    tol_m: float
+
+
+class Advance(NamedTuple):
+    """What :meth:`StateReader.read_advance` did: vehicles moved on to a lane's single
+    successor, positions checked, lanes read again, and whether those were all where
+    SUMO's update allows (else none was stored)."""
+
+    moved: int
+    checks: int
+    rereads: int
+    ok: bool
+
+
 class DepartInfo(NamedTuple):
-    """Per departed vehicle: type id, route id, first and last edge of the route, and
-    the speed it was inserted with; with ``places`` (:meth:`StateReader.depart_info`)
-    also its lane code and lane position (:meth:`StateReader.lane_codes_at`) and its
-    handle (:meth:`StateReader.read`), else None."""
+    """Per departed vehicle: type id, route key (:func:`route_key`) and the speed it was
+    inserted with; with ``places`` (:meth:`StateReader.depart_info`) also its lane code
+    and lane position (:meth:`StateReader.lane_codes_at`) and its handle
+    (:meth:`StateReader.read`), else None."""
 
     type_ids: list
-    route_ids: list
-    first_edges: list
-    last_edges: list
+    route_keys: list
     speeds: np.ndarray
     lane_codes: np.ndarray | None = None
     lane_pos_m: np.ndarray | None = None
     handles: np.ndarray | None = None
+
+
+def route_key(route_id: str, edges) -> str:
+    """The reports' route key of a vehicle: its route's id, but for a route of its own
+    (SUMO's ``"!" + id``: a trip's, or a route given inside the vehicle; or none) the
+    first and last edge of ``edges`` as ``"first->last"`` (the trip's origin and
+    destination)."""
+    if route_id and not route_id.startswith("!"):
+        return route_id
+    return f"{edges[0]}->{edges[-1]}" if len(edges) else "->"
 
 
 def _getters(conn: Connection, domain: str, methods) -> tuple:
@@ -581,6 +616,7 @@ class StateReader:
                              if getattr(conn, "_objects", False) and self.mode == "getters"
                              else None)
         self._epoch = 0  # read_speeds: the handles are valid in this epoch
+        self._speeds = np.empty(0)  # read_advance's buffer
         self._token = next(_READER_TOKENS)
 
     def events(self) -> StepEvents:
@@ -593,28 +629,41 @@ class StateReader:
     def depart_info(self, ids, places: bool = False) -> DepartInfo:
         """:class:`DepartInfo` of ``ids``; ``places``: with their lane codes, positions
         and handles where the reader reads SUMO's vehicle objects (all in one call)."""
-        mod = direct(self.conn)
-        if mod is not None and places and self._read_speeds is not None:
+        if places and self._read_speeds is not None:
             n = len(ids)
             handles, codes = np.zeros(n, dtype=np.int64), np.empty(n, dtype=np.int64)
             pos, speeds = np.empty(n), np.empty(n)
-            types, routes, first, last = mod.depart_info(ids, handles, codes, pos, speeds,
-                                                         self._epoch, self._token)
-            return DepartInfo(types, routes, first, last, speeds, codes, pos, handles)
+            types, keys = self.depart_into(ids, handles, codes, pos, speeds, 0)
+            return DepartInfo(types, keys, speeds, codes, pos, handles)
+        mod = direct(self.conn)
         if mod is not None:  # one call, no Python string for every edge of the routes
-            types, routes, first, last = mod.depart_info(ids)
+            types, keys = mod.depart_info(ids)
         else:
             type_id, route_id, route = self._info
             types = list(map(type_id, ids))
-            routes = list(map(route_id, ids))
-            edges = list(map(route, ids))
-            first = [e[0] if e else "" for e in edges]
-            last = [e[-1] if e else "" for e in edges]
+            keys = [route_key(r, route(i) if not r or r.startswith("!") else ())
+                    for i, r in zip(ids, map(route_id, ids))]
         if self.mode == "subscriptions":
             v = self.conn.api.vehicle
             for i in ids:
                 v.subscribe(i, self._vars)
-        return DepartInfo(types, routes, first, last, self.speeds(ids))
+        return DepartInfo(types, keys, self.speeds(ids))
+
+    def depart_into(self, ids, handles, codes, pos, speeds, row: int) -> tuple[list, list]:
+        """The type ids and route keys (:func:`route_key`) of the departed ``ids``, and
+        their handles, lane codes, lane positions [m] and speeds [m/s] written at rows
+        ``row``, ``row + 1``, ... of the arrays given (the listener's compute set, which
+        reserved them): one call of the module where the reader reads SUMO's vehicle
+        objects, else :meth:`depart_info` and :meth:`lane_codes_at` (handles 0)."""
+        if self._read_speeds is not None:
+            return direct(self.conn).depart_info(ids, handles, codes, pos, speeds,
+                                                 self._epoch, self._token, row)
+        info = self.depart_info(ids)
+        rows = slice(row, row + len(ids))
+        speeds[rows] = info.speeds
+        handles[rows] = 0
+        codes[rows], pos[rows] = self.lane_codes_at(ids)
+        return info.type_ids, info.route_keys
 
     def speeds(self, ids) -> np.ndarray:
         """Current speed of ``ids``. [m/s]"""
@@ -669,6 +718,38 @@ class StateReader:
     def places(self, ids) -> tuple[list, np.ndarray]:
         """Lane id and lane position of ``ids`` (direct getters, with either backend). [m]"""
         return list(map(self._lane_id, ids)), self.positions(ids)
+
+    @property
+    def advances(self) -> bool:
+        """Whether :meth:`read_advance` is available (the vehicle objects are read)."""
+        return self._read_speeds is not None
+
+    def read_advance(self, ids, handles, pos, code, end, dt_s: float, first: int,
+                     rules: "LaneRules") -> tuple[VehicleState, Advance]:
+        """:meth:`read` of the speeds (with the acceleration, heading and slope asked for
+        at construction; no lanes, no positions) and, in the same pass over SUMO's vehicle
+        objects, the lane tracking of the listener's ``lane_reads="on-change"``
+        (``_sumo_direct.read_advance``: the rules of
+        :func:`roadload.physics.kernel.advance_positions`, :func:`~roadload.physics.kernel.strays`
+        and :func:`~roadload.physics.kernel.check_rereads`, with the lanes they need read
+        at once). ``handles`` as for :meth:`read`; ``pos`` [m], ``code`` and ``end`` [m]
+        (the position from which a vehicle's lane is read again) per vehicle, updated in
+        place; ``first``: the first row of the rotating check. Only where :attr:`advances`.
+        The speeds are a view of the reader's buffer, valid until its next call.
+        """
+        n = len(ids)
+        if self._speeds.size < n:  # (a new array right after SUMO's step costs ~15 µs)
+            self._speeds = np.empty(2 * n)
+        speed = self._speeds[:n]
+        self._epoch, moved, checks, rereads, ok = direct(self.conn).read_advance(
+            ids, handles, speed, pos, code, end, self._epoch, self._token, dt_s, first,
+            rules.every, rules.margin_m, rules.tol_m, rules.successor, rules.length_m,
+            rules.end_by_code_m, rules.code_edge)
+        gs, ga, gp, gang, gsl = self._bulk
+        state = VehicleState(speed, ga(ids) if self.accel else None, None, None,
+                             gang(ids) if self.angle else None,
+                             gsl(ids) if self.slope else None)
+        return state, Advance(moved, checks, rereads, ok)
 
     def read(self, ids, pos: bool = True, lanes: bool = True, handles=None) -> VehicleState:
         """Speed, acceleration, lane and lane position (and angle, slope) of ``ids``.

@@ -113,7 +113,7 @@ class _ComputeSet:
         c["lane_code"][sl] = lane_code
         c["lane_pos"][sl] = lane_pos
         c["lane_end"][sl] = lane_end
-        self.extend(ids, handles)
+        self.extend(ids, 0 if handles is None else handles)
 
     def reserve(self, k: int) -> int:
         """Room for ``k`` more vehicles; returns the row of the first (their columns are
@@ -123,15 +123,15 @@ class _ComputeSet:
         return self.n
 
     def extend(self, ids, handles=None) -> None:
-        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ... but for
-        their reader's ``handles`` (None: none yet)."""
+        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ...; their
+        reader's ``handles`` are written (0: none yet) unless None (written already)."""
         n = self.n
         for j, vid in enumerate(ids):
             self.pos[vid] = n + j
         self.ids.extend(ids)
         self.n = n + len(ids)
-        # (without handles: 0, for the row may have held a gone vehicle's)
-        self.cols["handle"][n:self.n] = 0 if handles is None else handles
+        if handles is not None:  # (0 too: the row may have held a gone vehicle's)
+            self.cols["handle"][n:self.n] = handles
 
     def remove(self, ids) -> None:
         gone = [i for i in map(self.pos.pop, ids, repeat(None)) if i is not None]
@@ -198,11 +198,12 @@ class NumpyStepper:
         """:meth:`roadload.sim.book.EnergyBook.seen_at` (batched into the next step's lookup)."""
         EnergyBook.seen_at(self.lis, slots, lane_code, pos_m)
 
-    def depart(self, ids, info, routes, time_s: float, both) -> None:
+    def depart(self, ids, time_s: float, both) -> None:
         """Open slots for the departed vehicles and join them to the compute set;
         ``both`` (inserted and gone in one step) are closed at once."""
         lis = self.lis
-        lis.depart(ids, info.type_ids, routes, time_s)
+        info = lis.reader.depart_info(ids)
+        lis.depart(ids, info.type_ids, info.route_keys, time_s)
         if both:
             lis._close(both, time_s, "arrived")
         lis._join(ids, info.speeds)
@@ -286,43 +287,44 @@ class CompiledStepper(NumpyStepper):
                               lis._piece_rows, z)
             lis._z_prev[np.asarray(slots, dtype=np.int64)] = z
 
-    def depart(self, ids, info, routes, time_s: float, both) -> None:
+    def depart(self, ids, time_s: float, both) -> None:
         if both or not self.lis._joins_read_places():
-            super().depart(ids, info, routes, time_s, both)
+            super().depart(ids, time_s, both)
         else:
-            self.depart_compiled(ids, info, routes, time_s)
+            self.depart_compiled(ids, time_s)
 
-    def depart_compiled(self, ids, info, routes, time_s: float) -> None:
-        """:meth:`NumpyStepper.depart` in one compiled pass (:func:`roadload.physics.kernel.open_join`):
-        fewer array operations right after SUMO's step. For vehicles that stay in the
-        network (none inserted and gone in one step) whose places are read."""
+    def depart_compiled(self, ids, time_s: float) -> None:
+        """:meth:`NumpyStepper.depart` with fewer operations right after SUMO's step: the
+        reader writes the departed vehicles' handles, lanes, positions and speeds into
+        the compute set's next rows (:meth:`roadload.sim.adapter.StateReader.depart_into`),
+        one compiled pass (:func:`roadload.physics.kernel.open_join`) opens their slots
+        and completes the rows. For vehicles that stay in the network (none inserted and
+        gone in one step) whose places are read."""
         lis = self.lis
-        admitted = lis._admit(ids, info.type_ids, routes, time_s)
+        cs = lis._cs
+        n0 = cs.reserve(len(ids))
+        c = cs.cols
+        types, routes = lis.reader.depart_into(ids, c["handle"], c["lane_code"],
+                                               c["lane_pos"], c["last_speed"], n0)
+        admitted = lis._admit(ids, types, routes, time_s)
         if admitted is None:
             return
         keep, slots, tix = admitted
-        speeds, code, pos, handles = info.speeds, info.lane_codes, info.lane_pos_m, info.handles
-        if len(keep) < len(ids):
-            ids = [ids[k] for k in keep]
-            speeds = speeds[keep]
-            if code is not None:
-                code, pos, handles = code[keep], pos[keep], handles[keep]
-        if code is None:  # (depart_info read no places)
-            handles = np.zeros(len(ids), dtype=np.int64)
-            code, pos = lis.reader.lane_codes_at(ids, handles)
-        traced = (np.array([v in lis.trace_ids for v in ids], dtype=bool) if lis.trace_ids
-                  else np.zeros(len(ids), dtype=bool))
-        cs, t, types = lis._cs, lis.table, lis._type_arrays
-        n0 = cs.reserve(len(ids))
-        c = cs.cols
+        k = len(keep)
+        if k < len(ids):  # vehicles of vTypes not computed: their rows closed up
+            ids = [ids[j] for j in keep]
+            rows = np.add(keep, n0)
+            for name in ("handle", "lane_code", "lane_pos", "last_speed"):
+                c[name][n0:n0 + k] = c[name][rows]
+        t, types = lis.table, lis._type_arrays
         self.k.open_join(
-            slots, tix, np.ascontiguousarray(speeds, dtype=float), code, pos, traced, n0,
-            t.floats, t.ints, t.active, t.depleted, t.FRESH_FLOATS, t.FRESH_INTS,
-            types.battery_capacity_wh, types.initial_charge_wh, lis.slot_types,
-            c["slot"], c["vtype"], c["last_speed"], c["traced"], c["lane_code"],
-            c["lane_pos"], c["lane_end"], lis._lane_end, lis.exact_climb and lis._need_pos,
-            lis._lane_rows, lis._piece_rows)
-        cs.extend(ids, handles)
+            slots, tix, n0, t.floats, t.ints, t.active, t.depleted, t.FRESH_FLOATS,
+            t.FRESH_INTS, types.battery_capacity_wh, types.initial_charge_wh, lis.slot_types,
+            c["slot"], c["vtype"], c["traced"], c["lane_code"], c["lane_pos"], c["lane_end"],
+            lis._lane_end, lis.exact_climb and lis._need_pos, lis._lane_rows, lis._piece_rows)
+        if lis.trace_ids:
+            c["traced"][n0:n0 + k] = [v in lis.trace_ids for v in ids]
+        cs.extend(ids)
 
     def account(self, time_s: float, st, code, pos_m, lane_ids, traced) -> None:
         lis = self.lis
@@ -413,7 +415,7 @@ class RoadLoadListener(EnergyBook):
     def __init__(self, conn, lanes, vtype_params: Callable, *, hooks=(),
                  accel_source: str = "speed", lane_reads: str = "on-change",
                  fused: bool = True, **kw):
-        from roadload.sim.adapter import StateReader  # the adapter owns every SUMO call
+        from roadload.sim.adapter import LaneRules, StateReader  # the adapter owns every SUMO call
 
         super().__init__(lanes, vtype_params, conn.step_length_s(), **kw)
         if accel_source not in ("speed", "sumo"):
@@ -452,6 +454,9 @@ class RoadLoadListener(EnergyBook):
         self._code_edge = np.append(edge, -1)
         self._lane_length = np.ascontiguousarray(length)
         self._next_lane = self._predictable_successors(lanes, edge, length)
+        self._rules = LaneRules(self._next_lane, self._lane_length, self._lane_end,
+                                self._code_edge, LANE_CHECK_EVERY, LANE_END_MARGIN_M,
+                                LANE_POS_TOLERANCE_M)
         self.stepper = NumpyStepper(self)
         if fused:
             try:
@@ -459,6 +464,10 @@ class RoadLoadListener(EnergyBook):
             except ImportError as exc:  # no ahead-of-time module, numba missing or broken
                 log.warning("the compiled step is not available (%s): running the NumPy "
                             "step, which gives the same results more slowly", exc)
+        #: the compiled step reads the speeds and tracks the lanes in one pass over SUMO's
+        #: vehicle objects (:meth:`roadload.sim.adapter.StateReader.read_advance`) where it
+        #: can: with "on-change", no vehicle traced (whose lane ids the trace wants)
+        self.reads_advance = self.stepper.compiled and self.reader.advances
 
     @property
     def fused(self) -> bool:
@@ -546,14 +555,11 @@ class RoadLoadListener(EnergyBook):
         if ev.departed:
             slot_of = self._slot_of
             ids = [v for v in ev.departed if v not in slot_of]
-            info = self.reader.depart_info(ids, places=self._joins_read_places())
-            routes = [r if r and not r.startswith("!") else f"{a}->{b}"  # a trip: its OD
-                      for r, a, b in zip(info.route_ids, info.first_edges, info.last_edges)]
             both = []  # inserted and gone in one step
             if ev.arrived:
                 arrived = set(ev.arrived)
                 both = [v for v in ids if v in arrived]
-            self.stepper.depart(ids, info, routes, time_s, both)
+            self.stepper.depart(ids, time_s, both)
         self.steps += 1
         for hook in self.hooks:
             hook(self, time_s)
@@ -564,30 +570,24 @@ class RoadLoadListener(EnergyBook):
         if cs.moved > max(64, cs.n // 4):  # arrivals have shuffled the read order
             cs.sort()
         on_change = self.lane_reads == "on-change"
-        want_pos = not on_change and (
-            self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
-        try:
-            st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change,
-                                  handles=cs.col("handle"))
-        except Exception as exc:  # a vehicle removed between steps (e.g. over traci)
-            from roadload.sim.adapter import is_sumo_error, vehicle_ids
-
-            if not is_sumo_error(exc):
-                raise
-            present = vehicle_ids(self.conn)
-            gone = [v for v in cs.ids if v not in present]
-            if not gone:
-                raise
-            self._close(gone, time_s, "removed")
-            if not cs.n:
+        if on_change and self.reads_advance and not (self.trace_ids and cs.col("traced").any()):
+            st = self._read_state(time_s, self._read_advancing)
+            if st is None:
                 return
-            st = self.reader.read(cs.ids, pos=want_pos, lanes=not on_change,
-                                  handles=cs.col("handle"))
-        traced = cs.col("traced") if self.trace_ids else None
-        if on_change:
-            code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
+            traced = None
+            code, pos_m, lane_ids = cs.col("lane_code"), cs.col("lane_pos"), None
         else:
-            code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
+            want_pos = not on_change and (
+                self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
+            st = self._read_state(time_s, lambda: self.reader.read(
+                cs.ids, pos=want_pos, lanes=not on_change, handles=cs.col("handle")))
+            if st is None:
+                return
+            traced = cs.col("traced") if self.trace_ids else None
+            if on_change:
+                code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
+            else:
+                code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
         n_dep = len(self.depletions)
         self.stepper.account(time_s, st, code, pos_m, lane_ids, traced)
         if pos_m is None and len(self.depletions) > n_dep:  # the place of a depletion
@@ -597,6 +597,55 @@ class RoadLoadListener(EnergyBook):
                 d["pos_m"] = p
                 self.table.depleted_pos_m[self._slot_of[d["vehicle_id"]]] = p
                 log_depletion(d)
+
+    def _read_state(self, time_s: float, read):
+        """``read()`` (the compute set's state); where a vehicle was removed between steps
+        (e.g. over traci) it is closed as removed and the others are read again. None
+        when no vehicle is left."""
+        try:
+            return read()
+        except Exception as exc:
+            from roadload.sim.adapter import is_sumo_error, vehicle_ids
+
+            if not is_sumo_error(exc):
+                raise
+            cs = self._cs
+            present = vehicle_ids(self.conn)
+            gone = [v for v in cs.ids if v not in present]
+            if not gone:
+                raise
+            self._close(gone, time_s, "removed")
+            return read() if cs.n else None
+
+    def _read_advancing(self):
+        """The speeds, and the lanes and positions tracked, in one pass
+        (:meth:`roadload.sim.adapter.StateReader.read_advance`: the rules of
+        :meth:`_advance` without a vehicle traced)."""
+        cs = self._cs
+        st, done = self.reader.read_advance(
+            cs.ids, cs.col("handle"), cs.col("lane_pos"), cs.col("lane_code"),
+            cs.col("lane_end"), self.dt_s, (-self.steps) % LANE_CHECK_EVERY, self._rules)
+        self.lane_predictions += done.moved
+        self.lane_checks += done.checks
+        self.lane_rereads += done.rereads
+        if not done.ok:
+            self._read_lanes_always()
+        return st
+
+    def _read_lanes_always(self) -> list:
+        """From now on every vehicle's lane and position is read every step (``"always"``):
+        a re-read position was not where v·Δt put it. Reads them now; returns the lane ids."""
+        log.warning("lane positions do not advance by v·Δt (ballistic update, or vehicles "
+                    "moved by a hook?): reading every vehicle's lane and position from "
+                    "t = %.1f s on", self.time_s)
+        self.lane_reads = "always"
+        cs = self._cs
+        read_ids, read_pos = self.reader.places(cs.ids)
+        read_code = self.lane_codes(read_ids)
+        cs.col("lane_code")[:] = read_code
+        cs.col("lane_pos")[:] = read_pos
+        cs.col("lane_end")[:] = self._lane_end[read_code]
+        return read_ids
 
     def _advance(self, speed, traced):
         """Lane codes and positions after the step, reading only where they may have
@@ -636,16 +685,8 @@ class RoadLoadListener(EnergyBook):
                 read_code, read_pos = self._read_rows(idx, self.reader.lane_codes_at)
             self.lane_rereads += idx.size
             if not self.stepper.store_rereads(idx, code, pos, end, read_code, read_pos):
-                log.warning("lane positions do not advance by v·Δt (ballistic update, or "
-                            "vehicles moved by a hook?): reading every vehicle's lane and "
-                            "position from t = %.1f s on", self.time_s)
-                self.lane_reads = "always"
                 idx = np.arange(n)
-                read_ids, read_pos = self.reader.places(ids)
-                read_code = self.lane_codes(read_ids)
-                code[idx] = read_code
-                pos[idx] = read_pos
-                end[idx] = self._lane_end[read_code]
+                read_ids = self._read_lanes_always()
             if traced is not None and traced.any():
                 lane_ids = [""] * n
                 where = dict(zip(idx.tolist(), read_ids))
