@@ -11,6 +11,26 @@ from __future__ import annotations
 import numpy as np
 
 
+#: Cache-line size [bytes]: the rows of the lane and piece tables (64 bytes each) start at
+#: multiples of it (:func:`aligned`), so that a lookup touches one line, not two.
+CACHE_LINE = 64
+
+
+def aligned(a, align: int = CACHE_LINE) -> np.ndarray:
+    """A C-contiguous copy of ``a`` whose data starts at a multiple of ``align`` bytes.
+
+    NumPy's buffers start 16 bytes past a page (glibc's header of an ``mmap``-ed block),
+    so rows of 64 bytes there straddle two cache lines: the compiled loops, which read
+    one lane row and one piece row per vehicle in a random order right after SUMO's step
+    has evicted them, would wait for two lines each."""
+    a = np.asarray(a)
+    raw = np.empty(a.nbytes + align, dtype=np.uint8)
+    start = -raw.ctypes.data % align
+    out = raw[start:start + a.nbytes].view(a.dtype).reshape(a.shape)
+    out[...] = a
+    return out
+
+
 #: Column order of :func:`type_columns` (per-vType parameters the loop reads).
 TYPE_COLUMNS = ("roll_mass_kg", "mass_kg", "cd_area_m2", "inertial_mass_kg",
                 "front_static_share", "mass_h_over_l_kg", "mu_peak",
@@ -44,15 +64,15 @@ LANE_COLUMNS = ("geometry_factor", "shape_length_m", "lane_base_m", "first_point
 
 
 def lane_rows(lanes, edge_code, internal, rolling_factor=None) -> np.ndarray:
-    """Everything the loop needs of a lane, one row of 8 numbers (64 bytes) per
-    lane code, in :data:`LANE_COLUMNS` order: the lane index's geometry factor, shape
+    """Everything the loop needs of a lane, one row of 8 numbers (64 bytes, one cache
+    line: :func:`aligned`) per lane code, in :data:`LANE_COLUMNS` order: the lane index's geometry factor, shape
     length [m], base station of its flattened stations [m], its first and end point in
     the point arrays, the accounting edge code, whether it is a junction lane, and the
     factor on the rolling coefficient of its edge (1 without surfaces)."""
     n, gf, shape_len, base, _, start, _ = lanes.kernel_arrays()
     factor = (np.ones(n) if rolling_factor is None
               else np.asarray(rolling_factor, dtype=float)[np.asarray(edge_code)])
-    return np.ascontiguousarray(np.column_stack(
+    return aligned(np.column_stack(
         [gf, shape_len, base, start[:-1], start[1:], edge_code, internal, factor]
     ).astype(float).reshape(n, len(LANE_COLUMNS)))
 
@@ -67,8 +87,8 @@ PIECE_COLUMNS = ("theta_rad", "sin_theta", "cos_theta", "curvature_1pm", "dcurva
 
 def piece_rows(lanes) -> np.ndarray:
     """The lane index's piece table with the flattened station as an 8th column (64
-    bytes per piece), in :data:`PIECE_COLUMNS` order: θ, sin θ, cos θ, κ at the start
+    bytes per piece, one cache line: :func:`aligned`), in :data:`PIECE_COLUMNS` order: θ, sin θ, cos θ, κ at the start
     [1/m], dκ/ds [1/m²], start station [m], start elevation [m], flattened station [m]."""
     _, _, _, _, station, _, table = lanes.kernel_arrays()
-    return np.ascontiguousarray(np.column_stack([table, station]).reshape(
+    return aligned(np.column_stack([table, station]).reshape(
         len(station), len(PIECE_COLUMNS)))

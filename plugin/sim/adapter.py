@@ -733,8 +733,9 @@ class StateReader:
         :func:`roadload.physics.kernel.advance_positions`, :func:`~roadload.physics.kernel.strays`
         and :func:`~roadload.physics.kernel.check_rereads`, with the lanes they need read
         at once). ``handles`` as for :meth:`read`; ``pos`` [m], ``code`` and ``end`` [m]
-        (the position from which a vehicle's lane is read again) per vehicle, updated in
-        place; ``first``: the first row of the rotating check. Only where :attr:`advances`.
+        (the position from which a vehicle's lane is read again) per vehicle (at least
+        ``len(ids)`` entries, the first of them read), updated in place; ``first``: the
+        first row of the rotating check. Only where :attr:`advances`.
         The speeds are a view of the reader's buffer, valid until its next call.
         """
         n = len(ids)

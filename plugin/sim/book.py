@@ -260,9 +260,10 @@ class EnergyBook:
             return
         # the totals are copied out in batches (:meth:`_flush_closed`): until then the
         # slots are inactive but not free, so nothing overwrites them
-        self.table.active[slots] = False
+        active = self.table.active
         arrival = time_s if status in ("arrived", "removed") else np.nan
         for s in slots:
+            active[s] = False  # (one by one: no index array right after SUMO's step)
             meta = self._slot_meta.pop(s)
             meta["arrival_s"] = arrival
             meta["status"] = status
@@ -542,7 +543,10 @@ class EnergyBook:
         Parameters
         ----------
         time_s, speed_mps, lane_code, pos_m, angle_deg, slope_deg, flat_road
-            As for :meth:`account` (all arrays contiguous, one entry per vehicle).
+            As for :meth:`account` (all arrays contiguous, one entry per vehicle; the
+            other per-vehicle arrays may be longer than ``speed_mps``: only their first
+            ``len(speed_mps)`` entries are read, so that the listener can pass its
+            compute set's columns without making views of them).
         slots : numpy.ndarray of int64
             Slot of each vehicle (distinct).
         vtype : numpy.ndarray of int64
@@ -557,7 +561,7 @@ class EnergyBook:
         if self._kernels is None:
             self._load_kernels()
         k = self._kernels
-        n = len(slots)
+        n = len(speed_mps)
         speed = speed_mps
         flat = pos_m is None or flat_road
         if pos_m is None:
@@ -572,7 +576,7 @@ class EnergyBook:
         tracing = trace_idx is not None and len(trace_idx) > 0
         accel_from_speed = accel_mps2 is None
         if tracing:  # the trace rows' acceleration, before the loop moves last_speed
-            accel_all = (speed - last) / self.dt_s if accel_from_speed else accel_mps2
+            accel_all = (speed - last[:n]) / self.dt_s if accel_from_speed else accel_mps2
         none = self._no_float
         sin_in = cos_in = none
         if self.grade_source == "sumo":
@@ -620,12 +624,13 @@ class EnergyBook:
                            pos, road, grade, res, drive)
 
     def _scratch(self, n: int):
-        """Reused per-step buffers of at least ``n`` entries (float, int64)."""
+        """Reused per-step buffers of at least ``n`` entries (float, int64; whole, not
+        views of ``n``: each new array right after SUMO's step costs microseconds)."""
         f, i = self._scratch_arrays
         if f.size < n:
             f, i = np.empty(2 * n), np.empty(2 * n, dtype=np.int64)
             self._scratch_arrays = (f, i)
-        return f[:n], i[:n]
+        return f, i
 
     def load_compiled(self) -> bool:
         """Load the compiled loops for :meth:`account_compiled`; False (and an INFO line)

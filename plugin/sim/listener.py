@@ -60,6 +60,11 @@ LANE_CHECK_EVERY = 64
 LANE_POS_TOLERANCE_M = 1e-6
 
 
+#: Arrivals that fill at most this many holes of the compute set move its rows element
+#: by element (no index arrays made; more are moved in one compiled pass).
+SCALAR_MOVES = 2
+
+
 class _ComputeSet:
     """The vehicles computed every step, packed densely (order changes by swap-remove).
 
@@ -140,17 +145,21 @@ class _ComputeSet:
         n = self.n
         keep = n - len(gone)
         # holes below the new end are filled from the survivors above it
-        holes = [i for i in gone if i < keep]
+        holes = sorted(i for i in gone if i < keep)
         if holes:
-            holes.sort()
-            tail = set(gone)
+            tail = gone if len(gone) < 8 else set(gone)
             src = [j for j in range(keep, n) if j not in tail]
-            h, j_ = np.array(holes, dtype=np.int64), np.array(src, dtype=np.int64)
-            if self.kernels is not None:
-                self.kernels.move_rows(h, j_, *self._arrays)
-            else:
+            if len(holes) <= SCALAR_MOVES:  # (no arrays made right after SUMO's step)
                 for a in self._arrays:
-                    a[h] = a[j_]
+                    for h, j in zip(holes, src):
+                        a[h] = a[j]
+            else:
+                h, j_ = np.array(holes, dtype=np.int64), np.array(src, dtype=np.int64)
+                if self.kernels is not None:
+                    self.kernels.move_rows(h, j_, *self._arrays)
+                else:
+                    for a in self._arrays:
+                        a[h] = a[j_]
             ids = self.ids
             for h, j in zip(holes, src):
                 vid = ids[j]
@@ -328,11 +337,11 @@ class CompiledStepper(NumpyStepper):
 
     def account(self, time_s: float, st, code, pos_m, lane_ids, traced) -> None:
         lis = self.lis
-        cs = lis._cs
+        c = lis._cs.cols  # (whole columns: the compiled loop reads the first n entries)
         lis.account_compiled(
-            time_s, cs.col("slot"), cs.col("vtype"), st.speed_mps, st.accel_mps2, code,
-            pos_m, last_speed=cs.col("last_speed"), angle_deg=st.angle_deg,
-            slope_deg=st.slope_deg, ids=cs.ids, lane_ids=lane_ids,
+            time_s, c["slot"], c["vtype"], st.speed_mps, st.accel_mps2, code,
+            pos_m, last_speed=c["last_speed"], angle_deg=st.angle_deg,
+            slope_deg=st.slope_deg, ids=lis._cs.ids, lane_ids=lane_ids,
             trace_idx=None if traced is None else np.flatnonzero(traced),
             flat_road=not lis._need_pos)
 
@@ -574,8 +583,8 @@ class RoadLoadListener(EnergyBook):
             st = self._read_state(time_s, self._read_advancing)
             if st is None:
                 return
-            traced = None
-            code, pos_m, lane_ids = cs.col("lane_code"), cs.col("lane_pos"), None
+            traced = None  # (the compiled step reads the first n entries of the columns)
+            code, pos_m, lane_ids = cs.cols["lane_code"], cs.cols["lane_pos"], None
         else:
             want_pos = not on_change and (
                 self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
@@ -621,10 +630,10 @@ class RoadLoadListener(EnergyBook):
         """The speeds, and the lanes and positions tracked, in one pass
         (:meth:`roadload.sim.adapter.StateReader.read_advance`: the rules of
         :meth:`_advance` without a vehicle traced)."""
-        cs = self._cs
+        c = self._cs.cols  # (whole columns: the first len(ids) entries are read)
         st, done = self.reader.read_advance(
-            cs.ids, cs.col("handle"), cs.col("lane_pos"), cs.col("lane_code"),
-            cs.col("lane_end"), self.dt_s, (-self.steps) % LANE_CHECK_EVERY, self._rules)
+            self._cs.ids, c["handle"], c["lane_pos"], c["lane_code"], c["lane_end"],
+            self.dt_s, (-self.steps) % LANE_CHECK_EVERY, self._rules)
         self.lane_predictions += done.moved
         self.lane_checks += done.checks
         self.lane_rereads += done.rereads
