@@ -21,6 +21,7 @@ import numpy as np
 from roadload.physics.battery import J_PER_WH, update_charge
 from roadload.physics.constants import SUMO_COMPAT
 from roadload.physics.step import StepResult
+from roadload.physics.tables import aligned
 
 #: Settings that reproduce SUMO 1.28's battery device exactly: the same object as
 #: :data:`roadload.physics.constants.SUMO_COMPAT` (checked step by step against ``--battery-output``
@@ -62,9 +63,27 @@ STATE_FIELDS = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_
                 "z_prev_m")  # road elevation under the vehicle at its last step seen (NaN: unknown)
 INT_STATE_FIELDS = ("depleted_edge", "edge",
                     "piece")  # the lane-index piece of its last compiled lookup (a hint; −1: none)
-#: Column order of :attr:`SlotTable.floats` and :attr:`SlotTable.ints`.
-FLOAT_COLUMNS = ENERGY_FIELDS + STATE_FIELDS
-INT_COLUMNS = COUNT_FIELDS + INT_STATE_FIELDS
+#: Column order of :attr:`SlotTable.floats` and :attr:`SlotTable.ints`: the fields every
+#: counted step updates first (:data:`HOT_FLOATS` floats, two cache lines; :data:`HOT_INTS`
+#: ints, one), the others (depletion, MMPEVEM drivetrains, the charge at departure) and
+#: padding after them, so that a row of either table spans whole cache lines
+#: (:func:`roadload.physics.tables.aligned`) and a step touches only its first lines.
+FLOAT_COLUMNS = (
+    "battery_j", "traction_j", "regen_j", "aux_j", "friction_brake_j", "wheel_j", "roll_j",
+    "grade_j", "aero_j", "inertia_j", "distance_m", "driving_s", "charge_wh", "capacity_wh",
+    "z_prev_m",
+    "initial_charge_wh", "depleted_time_s", "depleted_pos_m", "motor_loss_j", "gear_loss_j",
+    "battery_loss_j", "traction_deficit_j", "_pad_0", "_pad_1")
+INT_COLUMNS = ("steps", "slip_steps", "edge", "piece",
+               "teleports", "depleted_edge", "torque_limit_steps", "power_limit_steps",
+               "recuperation_torque_limit_steps", "recuperation_power_limit_steps",
+               "loss_map_undefined_steps", "sumo_nan_steps")
+HOT_FLOATS, HOT_INTS = 15, 4
+#: The fields of a slot's totals, in the reports' order.
+TOTAL_FIELDS = ENERGY_FIELDS + STATE_FIELDS[:-1] + COUNT_FIELDS + INT_STATE_FIELDS[:1]
+assert sorted(FLOAT_COLUMNS[:-2]) == sorted(ENERGY_FIELDS + STATE_FIELDS)
+assert sorted(INT_COLUMNS) == sorted(COUNT_FIELDS + INT_STATE_FIELDS)
+assert (len(FLOAT_COLUMNS) * 8) % 64 == 0 and HOT_FLOATS <= 16 and HOT_INTS <= 4
 
 
 class SlotTable:
@@ -99,8 +118,8 @@ class SlotTable:
 
     #: A freshly opened slot's rows (:attr:`floats`, :attr:`ints`): accumulators and
     #: counters 0, state NaN / −1.
-    FRESH_FLOATS = np.array([0.0] * len(ENERGY_FIELDS) + [np.nan] * len(STATE_FIELDS))
-    FRESH_INTS = np.array([0] * len(COUNT_FIELDS) + [-1] * len(INT_STATE_FIELDS),
+    FRESH_FLOATS = np.array([np.nan if c in STATE_FIELDS else 0.0 for c in FLOAT_COLUMNS])
+    FRESH_INTS = np.array([-1 if c in INT_STATE_FIELDS else 0 for c in INT_COLUMNS],
                           dtype=np.int64)
 
     def __init__(self, capacity: int = 256):
@@ -115,8 +134,9 @@ class SlotTable:
     def _grow(self, new_capacity: int) -> None:
         old = self.capacity
         extra = new_capacity - old
-        self.floats = np.concatenate([self.floats, np.tile(self.FRESH_FLOATS, (extra, 1))])
-        self.ints = np.concatenate([self.ints, np.tile(self.FRESH_INTS, (extra, 1))])
+        self.floats = aligned(np.concatenate([self.floats,
+                                              np.tile(self.FRESH_FLOATS, (extra, 1))]))
+        self.ints = aligned(np.concatenate([self.ints, np.tile(self.FRESH_INTS, (extra, 1))]))
         for k, name in enumerate(FLOAT_COLUMNS):
             setattr(self, name, self.floats[:, k])
         for k, name in enumerate(INT_COLUMNS):
@@ -178,9 +198,8 @@ class SlotTable:
         """Copy of the totals of ``slots`` (the vehicles keep running)."""
         slots = np.asarray(slots, dtype=np.int64)
         f, i = self.floats[slots], self.ints[slots]
-        out = {name: f[:, k] for k, name in enumerate(FLOAT_COLUMNS) if name != "z_prev_m"}
-        out.update({name: i[:, k] for k, name in enumerate(INT_COLUMNS)
-                    if name not in ("edge", "piece")})
+        out = {name: (f[:, FLOAT_COLUMNS.index(name)] if name in FLOAT_COLUMNS
+                      else i[:, INT_COLUMNS.index(name)]) for name in TOTAL_FIELDS}
         out["depleted"] = self.depleted[slots]
         return out
 
@@ -283,8 +302,8 @@ class EdgeTable:
 
     def __init__(self, n_edges: int):
         self.n_edges = int(n_edges)
-        self.traversals = np.zeros(self.n_edges, dtype=np.int64)
-        self.floats = np.zeros((self.n_edges, len(self.COLUMNS)))
+        self.traversals = aligned(np.zeros(self.n_edges, dtype=np.int64))
+        self.floats = aligned(np.zeros((self.n_edges, len(self.COLUMNS))))
         for k, name in enumerate(self.COLUMNS):
             setattr(self, name, self.floats[:, k])
 

@@ -51,7 +51,8 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 from roadload.physics import core, drivetrain
-from roadload.physics.accounting import FLOAT_COLUMNS, INT_COLUMNS, EdgeTable
+from roadload.physics.accounting import (FLOAT_COLUMNS, HOT_FLOATS, HOT_INTS, INT_COLUMNS,
+                                         EdgeTable)
 from roadload.physics.tables import (  # the tables' columns, compile-time constants
     L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY, L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH,
     P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN, P_STATION, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA,
@@ -96,9 +97,14 @@ def _prefetch_at(typingctx, arr, row, offset):
 
 @njit(inline="always")
 def _prefetch_row(arr, row):
-    """Ask for every cache line of ``arr[row]`` (the rows of the slot table span up to
-    four): :func:`_prefetch_at` at 64-byte steps and at the row's last byte."""
-    nbytes = arr.shape[1] * arr.itemsize
+    """Ask for every cache line of ``arr[row]``: :func:`_prefetch_lines` of the row."""
+    _prefetch_lines(arr, row, arr.shape[1] * arr.itemsize)
+
+
+@njit(inline="always")
+def _prefetch_lines(arr, row, nbytes):
+    """Ask for the cache lines of the first ``nbytes`` of ``arr[row]``: :func:`_prefetch_at`
+    at 64-byte steps and at the last of those bytes."""
     for offset in range(0, nbytes, 64):
         _prefetch_at(arr, row, offset)
     _prefetch_at(arr, row, nbytes - 1)
@@ -165,6 +171,8 @@ _TORQUE_LIM, _POWER_LIM, _REC_TORQUE_LIM, _REC_POWER_LIM, _MAP_UNDEF, _SUMO_NAN 
     INT_COLUMNS.index(c) for c in (
         "torque_limit_steps", "power_limit_steps", "recuperation_torque_limit_steps",
         "recuperation_power_limit_steps", "loss_map_undefined_steps", "sumo_nan_steps"))
+# the bytes of a slot row that every counted step reads and writes (the first)
+_HOT_FLOAT_BYTES, _HOT_INT_BYTES = 8 * HOT_FLOATS, 8 * HOT_INTS
 # columns of roadload.physics.accounting.EdgeTable's per-edge rows
 _E_BATTERY, _E_WHEEL, _E_DISTANCE, _E_TIME = (EdgeTable.COLUMNS.index(c) for c in (
     "battery_j", "wheel_j", "distance_m", "time_s"))
@@ -262,9 +270,9 @@ def _step_account(digest=CORE_DIGEST):
             # slot and lane rows 2·PREFETCH_AHEAD vehicles ahead, then (read from those
             # rows, in the cache by now) the piece and edge rows PREFETCH_AHEAD ahead
             far = i + 2 * PREFETCH_AHEAD
-            if far < n_vehicles:
-                _prefetch_row(sf, slots[far])
-                _prefetch_row(si, slots[far])
+            if far < n_vehicles:  # (of the slot rows the fields a step updates)
+                _prefetch_lines(sf, slots[far], _HOT_FLOAT_BYTES)
+                _prefetch_lines(si, slots[far], _HOT_INT_BYTES)
                 if 0 <= code[far] < n_lanes:
                     _prefetch_row(lanes, code[far])
             near = i + PREFETCH_AHEAD
