@@ -64,6 +64,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -133,7 +134,44 @@ TouchListener* listener = nullptr;  // never deleted: an MSNet may still hold it
 void* listened_net = nullptr;  // the MSNet it is registered with
 long long epoch = 1;  // kept addresses are valid in this epoch only
 long long nets = 0;  // new networks listened to: which the lane objects below belong to
-std::unordered_map<const void*, long long> lane_object_codes;  // MSLane* -> code
+// MSLane* -> lane code: an open-addressing table (linear probing, the entries of a probe
+// in one cache line), read for a few dozen vehicles a step right after SUMO's step, where
+// std::unordered_map's bucket and node are two cache misses and its prime modulus a
+// division.
+class LaneObjectCodes {
+public:
+    void build(const std::vector<std::pair<const void*, long long>>& pairs) {
+        size_t size = 16;
+        while (size < 2 * pairs.size()) size *= 2;
+        entries_.assign(size, Entry{nullptr, -1});
+        mask_ = size - 1;
+        for (const auto& kv : pairs) {
+            size_t h = slot(kv.first);
+            while (entries_[h].key && entries_[h].key != kv.first) h = (h + 1) & mask_;
+            entries_[h] = Entry{kv.first, kv.second};
+        }
+    }
+    long long find(const void* key) const {
+        if (entries_.empty() || !key) return -1;
+        for (size_t h = slot(key);; h = (h + 1) & mask_) {
+            if (entries_[h].key == key) return entries_[h].code;
+            if (!entries_[h].key) return -1;
+        }
+    }
+
+private:
+    struct Entry {
+        const void* key;
+        long long code;
+    };
+    size_t slot(const void* key) const {  // Fibonacci hashing of the address
+        return static_cast<size_t>((reinterpret_cast<uintptr_t>(key) >> 4) *
+                                   0x9E3779B97F4A7C15ull >> 20) & mask_;
+    }
+    std::vector<Entry> entries_;
+    size_t mask_ = 0;
+};
+LaneObjectCodes lane_object_codes;
 long long lane_objects_net = -1;  // the value of nets they were found in
 long long last_token = 0;  // the reader that read last
 double last_time = -1e300;  // SUMO's time at the last read
@@ -560,17 +598,16 @@ void lane_by_id(const std::string& id, long long& code, double& pos) {
 // the simulation now running.
 long long lane_object_code(const void* lane) {
     if (lane_objects_net != nets) {
-        std::unordered_map<const void*, long long> codes;
+        std::vector<std::pair<const void*, long long>> codes;
         codes.reserve(lane_codes.size());
         for (const auto& named : lane_codes) {
             const void* obj = objects.lane_named(named.first);
-            if (obj) codes.emplace(obj, named.second);
+            if (obj) codes.emplace_back(obj, named.second);
         }
-        lane_object_codes.swap(codes);
+        lane_object_codes.build(codes);
         lane_objects_net = nets;
     }
-    auto found = lane_object_codes.find(lane);
-    return found == lane_object_codes.end() ? -1 : found->second;
+    return lane_object_codes.find(lane);
 }
 
 // read_lanes_at(ids, handles, codes, pos, epoch, token[, rows]) -> None: read_lanes() of

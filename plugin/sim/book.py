@@ -228,8 +228,9 @@ class EnergyBook:
         ``ids``, their slots, their vType indices), the last two as int64 arrays; the
         slots' rows are still to be reset."""
         keep, tidx = [], []
-        for k, (vid, tid) in enumerate(zip(ids, type_ids)):
-            ti = self._type_index(tid)
+        known = self._types
+        for k, tid in enumerate(type_ids):
+            ti = known[tid] if tid in known else self._type_index(tid)
             if ti is None:
                 s = self.skipped[tid]
                 self.skipped[tid] = SkippedType(s.vehicles + 1, s.reason)
@@ -239,15 +240,16 @@ class EnergyBook:
         if not keep:
             return None
         slots = self.table.take(len(keep))
-        self._ensure_capacity()
+        if len(self.slot_types) < self.table.capacity:
+            self._ensure_capacity()
         each = not isinstance(time_s, (float, int, np.number))  # (np.ndim: 1 µs a call)
+        slot_of, slot_id, metas = self._slot_of, self._slot_id, self._slot_meta
         for k, slot in zip(keep, slots):
             vid = ids[k]
-            self._slot_of[vid] = slot
-            self._slot_id[slot] = vid
-            self._slot_meta[slot] = {"vehicle_id": vid, "vtype": type_ids[k],
-                                     "route": route_keys[k],
-                                     "depart_s": float(time_s[k]) if each else time_s}
+            slot_of[vid] = slot
+            slot_id[slot] = vid
+            metas[slot] = {"vehicle_id": vid, "vtype": type_ids[k], "route": route_keys[k],
+                           "depart_s": float(time_s[k]) if each else time_s}
         return keep, np.array(slots, dtype=np.int64), np.array(tidx, dtype=np.int64)
 
     def close(self, ids, time_s: float, status: str) -> None:
@@ -563,6 +565,19 @@ class EnergyBook:
         k = self._kernels
         n = len(speed_mps)
         speed = speed_mps
+        if (trace_idx is None and self._plain_step and pos_m is not None and not flat_road
+                and not self._pending_z):  # the listener's usual step, in fewer operations
+            climb, hits = self._scratch(n)
+            accel_from_speed = accel_mps2 is None
+            none = self._no_float
+            n_hits = k.step_account(
+                self.dt_s, time_s, speed, speed if accel_from_speed else accel_mps2,
+                speed if last_speed is None else last_speed, accel_from_speed, lane_code,
+                pos_m, slots, vtype, False, self.exact_climb, False, none, none, False, none,
+                False, none, *self._static_kernel_args(), climb, hits)
+            if n_hits:
+                self._record_depletions(hits[:n_hits].tolist(), time_s)
+            return
         flat = pos_m is None or flat_road
         if pos_m is None:
             pos_m = np.full(n, np.nan)
@@ -660,6 +675,9 @@ class EnergyBook:
         self._static_args = None
         self._no_float = np.zeros(0)
         self._no_bool = np.zeros(0, dtype=bool)
+        #: a step of account_compiled without SUMO's slope and without wind (no inputs of
+        #: either for the loop)
+        self._plain_step = self.grade_source == "lanes" and not self.wind_speed_mps > 0
         self._scratch_arrays = (np.zeros(0), np.zeros(0, dtype=np.int64))
 
     # ------------------------------------------------------------ results
