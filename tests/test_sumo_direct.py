@@ -436,7 +436,8 @@ def test_one_pass_read_and_advance_tracks_sumos_lanes_and_refuses_bad_arguments(
                                           step % 7, rules)
         assert done.ok and done.moved == 0
         checks, rereads = checks + done.checks, rereads + done.rereads
-        assert_array_equal(state.speed_mps, [v.getSpeed(i) for i in rows.ids])
+        n = len(rows.ids)  # (the speeds: the reader's buffer, its first n entries)
+        assert_array_equal(state.speed_mps[:n], [v.getSpeed(i) for i in rows.ids])
         assert_array_equal(pos, [v.getLanePosition(i) for i in rows.ids])
         real = [code_of.get(v.getLaneID(i), -1) for i in rows.ids]
         assert_array_equal(edge[code], edge[real])  # (a sideways change is not seen)

@@ -58,8 +58,9 @@ _I1, _I2, _I8, _B1 = "int64[::1]", "int64[:, ::1]", "int8[::1]", "boolean[::1]"
 #: :mod:`roadload.physics.kernel` for what the arguments are.
 SIGNATURES = {
     "step_account": ("int64", [
-        # dt, time_s, speed, accel, last_speed, accel_from_speed, code, pos, slots, vtype
-        "float64", "float64", _F1, _F1, _F1, "boolean", _I1, _F1, _I1, _I1,
+        # dt, time_s, n_vehicles, speed, accel, last_speed, accel_from_speed, code, pos,
+        # slots, vtype
+        "float64", "float64", "int64", _F1, _F1, _F1, "boolean", _I1, _F1, _I1, _I1,
         # flat, exact_climb, grade_given, sin_in, cos_in, have_head, head, have_cross, cross
         "boolean", "boolean", "boolean", _F1, _F1, "boolean", _F1, "boolean", _F1,
         # g, half_rho, rolling_cos, rule_sumo, aux_before, have_roll_factor

@@ -229,7 +229,8 @@ def elevations(code, pos, lanes, pieces, out):
 def _step_account(digest=CORE_DIGEST):
     def step_account(
             # the step
-            dt, time_s, speed, accel, last_speed, accel_from_speed, code, pos, slots, vtype,
+            dt, time_s, n_vehicles, speed, accel, last_speed, accel_from_speed, code, pos,
+            slots, vtype,
             # the road: flat (no lookup), exact climb, SUMO's slope given; the wind
             flat, exact_climb, grade_given, sin_in, cos_in, have_head, head, have_cross,
             cross,
@@ -253,7 +254,9 @@ def _step_account(digest=CORE_DIGEST):
         same functions of :mod:`roadload.physics.core`, compiled, per vehicle.
 
         Units as in those functions: speeds m/s, accelerations m/s², lane positions m,
-        times s, energies J (charge Wh), forces N. ``accel`` is not read when
+        times s, energies J (charge Wh), forces N. The vehicles are the first
+        ``n_vehicles`` entries of the per-vehicle arrays (which may be longer: the
+        listener's whole columns and buffers). ``accel`` is not read when
         ``accel_from_speed`` (then a = (v − v_last)/Δt and ``last_speed`` becomes v).
         ``head`` and ``cross`` are read only with ``have_head`` / ``have_cross``,
         ``sin_in`` and ``cos_in`` only with ``grade_given``. Accumulates into the
@@ -264,7 +267,6 @@ def _step_account(digest=CORE_DIGEST):
         digest  # noqa: B018 (numba's cache key: see CORE_DIGEST)
         n_hits = 0
         n_lanes = lanes.shape[0]
-        n_vehicles = speed.shape[0]
         for i in range(n_vehicles):
             # the rows of the vehicles ahead, fetched while this one is computed: the
             # slot and lane rows 2·PREFETCH_AHEAD vehicles ahead, then (read from those

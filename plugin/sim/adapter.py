@@ -736,12 +736,13 @@ class StateReader:
         (the position from which a vehicle's lane is read again) per vehicle (at least
         ``len(ids)`` entries, the first of them read), updated in place; ``first``: the
         first row of the rotating check. Only where :attr:`advances`.
-        The speeds are a view of the reader's buffer, valid until its next call.
+        The state's speeds are the reader's buffer (its first ``len(ids)`` entries; no
+        view made right after SUMO's step), valid until the next call.
         """
         n = len(ids)
-        if self._speeds.size < n:  # (a new array right after SUMO's step costs ~15 µs)
+        if self._speeds.size < n:
             self._speeds = np.empty(2 * n)
-        speed = self._speeds[:n]
+        speed = self._speeds
         self._epoch, moved, checks, rereads, ok = direct(self.conn).read_advance(
             ids, handles, speed, pos, code, end, self._epoch, self._token, dt_s, first,
             rules.every, rules.margin_m, rules.tol_m, rules.successor, rules.length_m,

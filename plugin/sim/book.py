@@ -536,7 +536,7 @@ class EnergyBook:
     def account_compiled(self, time_s: float, slots, vtype, speed_mps, accel_mps2,
                          lane_code, pos_m, *, last_speed=None, angle_deg=None,
                          slope_deg=None, trace_idx=None, ids=None, lane_ids=None,
-                         flat_road: bool = False) -> None:
+                         flat_road: bool = False, n: int | None = None) -> None:
         """:meth:`account` in one compiled loop (:func:`roadload.physics.kernel.step_account`).
 
         The same step, the same tables and the same results (the tests hold the two
@@ -545,10 +545,11 @@ class EnergyBook:
         Parameters
         ----------
         time_s, speed_mps, lane_code, pos_m, angle_deg, slope_deg, flat_road
-            As for :meth:`account` (all arrays contiguous, one entry per vehicle; the
-            other per-vehicle arrays may be longer than ``speed_mps``: only their first
-            ``len(speed_mps)`` entries are read, so that the listener can pass its
-            compute set's columns without making views of them).
+            As for :meth:`account` (all arrays contiguous, one entry per vehicle).
+        n : int, optional
+            The vehicles are the first ``n`` entries of every per-vehicle array (default
+            ``len(speed_mps)``): the arrays may be longer, so that the listener can pass
+            its compute set's columns and its reader's buffer without views of them.
         slots : numpy.ndarray of int64
             Slot of each vehicle (distinct).
         vtype : numpy.ndarray of int64
@@ -563,7 +564,8 @@ class EnergyBook:
         if self._kernels is None:
             self._load_kernels()
         k = self._kernels
-        n = len(speed_mps)
+        if n is None:
+            n = len(speed_mps)
         speed = speed_mps
         if (trace_idx is None and self._plain_step and pos_m is not None and not flat_road
                 and not self._pending_z):  # the listener's usual step, in fewer operations
@@ -571,13 +573,14 @@ class EnergyBook:
             accel_from_speed = accel_mps2 is None
             none = self._no_float
             n_hits = k.step_account(
-                self.dt_s, time_s, speed, speed if accel_from_speed else accel_mps2,
+                self.dt_s, time_s, n, speed, speed if accel_from_speed else accel_mps2,
                 speed if last_speed is None else last_speed, accel_from_speed, lane_code,
                 pos_m, slots, vtype, False, self.exact_climb, False, none, none, False, none,
                 False, none, *self._static_kernel_args(), climb, hits)
             if n_hits:
                 self._record_depletions(hits[:n_hits].tolist(), time_s)
             return
+        speed = speed_mps[:n]
         flat = pos_m is None or flat_road
         if pos_m is None:
             pos_m = np.full(n, np.nan)
@@ -606,7 +609,7 @@ class EnergyBook:
             cross = np.ascontiguousarray(cross, dtype=float) if have_cross else none
         climb, hits = self._scratch(n)
         n_hits = k.step_account(
-            self.dt_s, time_s, speed, speed if accel_from_speed else accel_mps2,
+            self.dt_s, time_s, n, speed, speed if accel_from_speed else accel_mps2,
             speed if last is None else last, accel_from_speed, lane_code, pos_m, slots, vtype,
             flat, exact, self.grade_source == "sumo", sin_in, cos_in, have_head, head,
             have_cross, cross, *self._static_kernel_args(), climb, hits)

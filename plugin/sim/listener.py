@@ -341,7 +341,7 @@ class CompiledStepper(NumpyStepper):
         lis.account_compiled(
             time_s, c["slot"], c["vtype"], st.speed_mps, st.accel_mps2, code,
             pos_m, last_speed=c["last_speed"], angle_deg=st.angle_deg,
-            slope_deg=st.slope_deg, ids=lis._cs.ids, lane_ids=lane_ids,
+            slope_deg=st.slope_deg, ids=lis._cs.ids, lane_ids=lane_ids, n=lis._cs.n,
             trace_idx=None if traced is None else np.flatnonzero(traced),
             flat_road=not lis._need_pos)
 
