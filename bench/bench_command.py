@@ -6,7 +6,8 @@ Usage::
     python bench/bench_command.py grid [--end 600] [--pairs 5] [--battery] [--paired]
     python bench/bench_command.py fcd CFG.sumocfg [--end S] [--pairs 5]
     python bench/bench_command.py profile CFG.sumocfg [--end S]
-    python bench/bench_command.py ab CFG.sumocfg [--end S]
+    python bench/bench_command.py ab CFG.sumocfg [--end S] [--ab objects|advance]
+    python bench/bench_command.py duel CFG.sumocfg --baseline DIR [--end S] [--pairs 3]
 
 Method
 ------
@@ -57,6 +58,16 @@ the round's own ``sumo`` run wrote; the ratio is the replay's time over the SUMO
 between reading SUMO's vehicle objects and reading through libsumo's public C++
 functions (:func:`ab_reads`), and prints the listener's share of SUMO's step for each
 (the steps with at least 300 vehicles).
+
+``duel`` runs two versions of the listener on one simulation: this one and the one of
+``--baseline DIR`` (a package tree, as for ``--baseline`` above), each built as
+``roadload run`` builds it. After each SUMO step one of them processes the step (timed)
+and then the other (untimed), which one goes first alternating in blocks of four steps
+(A B B A or B A A B at random), so that each is timed in its own steps right after
+SUMO's step, as in a run, under the same host load. Both must book the same totals (the
+script checks them bit for bit). ``--pairs`` simulations in a row; per simulation the
+mean and median listener time of each over the steps with at least 300 vehicles, its
+share of SUMO's step, and the ratio of the means.
 
 ``profile`` runs ``roadload run`` once under ``python -X importtime`` (the modules
 imported, by their cumulative time) and once in this process, phase by phase: imports,
@@ -590,9 +601,112 @@ def ab_reads(cfg: Path, end: float, min_vehicles: int = 300, variant: str = "obj
     return out
 
 
+def _swap_in(mods: dict) -> dict:
+    """Put the modules ``mods`` (name -> module) under the names ``roadload...`` in
+    ``sys.modules``; returns the ones they replace."""
+    mine = [k for k in sys.modules if k == "roadload" or k.startswith("roadload.")]
+    out = {k: sys.modules.pop(k) for k in mine}
+    sys.modules.update(mods)
+    return out
+
+
+class _Tree:
+    """``with tree:`` imports resolve to one version of the package (its modules, and
+    the ones it imports lazily meanwhile, kept for the next time)."""
+
+    def __init__(self, mods: dict):
+        self.mods = mods
+
+    def __enter__(self):
+        self.saved = _swap_in(self.mods)
+
+    def __exit__(self, *exc):
+        self.mods = _swap_in(self.saved)
+
+
+def duel(cfg: Path, end: float | None, baseline: Path, rounds: int,
+         min_vehicles: int = 300) -> dict:
+    """Two listener versions on one simulation (module notes, ``duel``): this package
+    (new) and the package tree ``baseline`` (old). Each is built with its own modules
+    (the old under ``sys.modules`` names of its own while the new runs); to be called
+    before anything imported roadload in the process."""
+    import numpy as np
+
+    if any(k == "roadload" or k.startswith("roadload.") for k in sys.modules):
+        raise SystemExit("duel: roadload was imported already")
+    sys.path.insert(0, str(baseline))
+    import roadload as o_pkg
+
+    if not o_pkg.__file__.startswith(str(baseline)):
+        raise SystemExit(f"duel: {baseline} has no roadload package")
+    sys.path.remove(str(baseline))
+    old_tree = _Tree(_swap_in({}))
+    import roadload  # noqa: F401  (this one)
+
+    new_tree = _Tree({})
+    rng = np.random.default_rng()
+    pc = time.perf_counter
+    out = []
+    for r in range(rounds):
+        with old_tree:
+            from roadload.sim import adapter as o_adapter, runner as o_runner
+
+            options = o_runner.RunOptions(config=cfg, end_s=end)
+            files, catalog, lanes, factors = o_runner.prepare(options)
+            conn = o_adapter.start(o_runner.sumo_arguments(files, options))
+            catalog.conn = conn
+            old = o_runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
+        try:
+            from roadload.sim import adapter as n_adapter, runner as n_runner
+
+            conn_new = n_adapter.Connection(conn.api, conn.backend, conn.log_path, None)
+            new = n_runner.RoadLoadListener(conn_new, lanes, catalog, rolling_factor=factors)
+            lis_t = {True: [], False: []}
+            sumo_t = {True: [], False: []}
+            k, flip = 0, False
+            while conn.running():
+                if k % 4 == 0:
+                    flip = bool(rng.integers(2))
+                a = (k % 4 in (0, 3)) != flip
+                k += 1
+                t0 = pc()
+                conn.step()
+                t1 = pc()
+                first, second = (new, old) if a else (old, new)
+                first.step()
+                t2 = pc()
+                second.step()
+                if new._cs.n >= min_vehicles:
+                    lis_t[a].append(t2 - t1)
+                    sumo_t[a].append(t1 - t0)
+            old.finish()
+            new.finish()
+        finally:
+            conn.close()
+        (mo, to), (mn, tn) = old.vehicle_totals(), new.vehicle_totals()
+        same = mo == mn and all(np.array_equal(to[c], tn[c], equal_nan=True) for c in to)
+        res = {"same_totals": bool(same), "vehicles": len(mn)}
+        for a, name in ((True, "new"), (False, "old")):
+            li, su = np.asarray(lis_t[a]), np.asarray(sumo_t[a])
+            res[name] = {"steps": int(li.size), "listener_ms": 1e3 * float(li.mean()),
+                         "median_ms": 1e3 * float(np.median(li)),
+                         "sumo_ms": 1e3 * float(su.mean()), "share": float(li.sum() / su.sum())}
+        res["new_over_old"] = res["new"]["listener_ms"] / res["old"]["listener_ms"]
+        print(f"round {r + 1}: totals {'equal' if same else 'DIFFER'} ({len(mn)} vehicles); "
+              + "; ".join(f"{nm} {res[nm]['listener_ms']:.3f} ms (median "
+                          f"{res[nm]['median_ms']:.3f}), {100 * res[nm]['share']:.2f} % of "
+                          f"SUMO's {res[nm]['sumo_ms']:.2f} ms" for nm in ("new", "old"))
+              + f"; new/old {res['new_over_old']:.3f}", flush=True)
+        out.append(res)
+    ratios = [r["new_over_old"] for r in out]
+    print(f"new/old listener time: median {statistics.median(ratios):.3f} "
+          f"({min(ratios):.3f}–{max(ratios):.3f}) over {len(ratios)} simulations")
+    return {"rounds": out}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "ab"))
+    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "ab", "duel"))
     ap.add_argument("config", nargs="?", default=None, help=".sumocfg (run, fcd, profile, ab)")
     ap.add_argument("--end", type=float, default=None, help="end time [s] (default: the "
                     "configuration's; grid: 600)")
@@ -608,6 +722,13 @@ def main(argv=None) -> int:
     ap.add_argument("--ab", choices=("objects", "advance"), default="objects",
                     help="ab: what A and B are (see ab_reads)")
     a = ap.parse_args(argv)
+    if a.mode == "duel":  # (before this process imports roadload)
+        if not (a.config and a.baseline):
+            ap.error("duel needs a .sumocfg and --baseline DIR")
+        res = duel(Path(a.config).resolve(), a.end, Path(a.baseline).resolve(), a.pairs)
+        if a.json:
+            Path(a.json).write_text(json.dumps(res, indent=1))
+        return 0
     tmp = Path(tempfile.mkdtemp(prefix="bench-command-"))
     try:
         if a.mode == "grid":

@@ -315,10 +315,12 @@ def test_departures_open_and_join_as_the_numpy_path_does(seen, fused):
     cols["last_speed"][rows], cols["lane_code"][rows], cols["lane_pos"][rows] = speed, code, pos
     cols["handle"][rows] = 0
     cols["traced"][rows] = True  # (what a gone vehicle left there)
-    fused.open_join(slots, tix, n0, t.floats, t.ints, t.active, t.depleted, t.FRESH_FLOATS,
-                    t.FRESH_INTS, cap, init, slot_types[1], cols["slot"], cols["vtype"],
-                    cols["traced"], cols["lane_code"], cols["lane_pos"], cols["lane_end"],
-                    lane_end, seen, ref._lane_rows, ref._piece_rows)
+    # (the first 3 of longer buffers, as the listener reuses them)
+    fused.open_join(3, np.append(slots, 6), np.append(tix, 0), n0, t.floats, t.ints, t.active,
+                    t.depleted, t.FRESH_FLOATS, t.FRESH_INTS, cap, init, slot_types[1],
+                    cols["slot"], cols["vtype"], cols["traced"], cols["lane_code"],
+                    cols["lane_pos"], cols["lane_end"], lane_end, seen, ref._lane_rows,
+                    ref._piece_rows)
     assert not cols["traced"][rows].any()
     cols["traced"][rows] = traced
     c.extend(["p", "q", "r"])

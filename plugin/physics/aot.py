@@ -76,8 +76,8 @@ SIGNATURES = {
         "int64", "int64", _B1, "boolean", _I1, _I1]),
     "move_rows": ("void", [_I1, _I1, _I1, _I1, _F1, _B1, _I1, _F1, _F1, _I1]),
     "open_join": ("void", [
-        # slots, tix, n0
-        _I1, _I1, "int64",
+        # n_new, slots, tix, n0
+        "int64", _I1, _I1, "int64",
         # sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type
         _F2, _I2, _B1, _B1, _F1, _I1, _F1, _F1, _I1,
         # cs_slot, cs_vtype, cs_traced, cs_code, cs_pos, cs_end, end_by_code

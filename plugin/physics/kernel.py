@@ -476,11 +476,12 @@ def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, 
 
 
 @_jit
-def open_join(slots, tix, n0,
+def open_join(n_new, slots, tix, n0,
               sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type,
               cs_slot, cs_vtype, cs_traced, cs_code, cs_pos, cs_end, end_by_code,
               seen, lanes, pieces):
-    """Departed vehicles, in one pass: each slot's rows made fresh with its vType's
+    """Departed vehicles (the first ``n_new`` entries of ``slots`` and ``tix``), in one
+    pass: each slot's rows made fresh with its vType's
     battery (:meth:`roadload.physics.accounting.SlotTable.reset`), and its row ``n0 + k``
     of the listener's compute set, where the reader has written its lane code, lane
     position, speed and handle, completed (``_ComputeSet.add``: slot, vType, no trace
@@ -488,7 +489,7 @@ def open_join(slots, tix, n0,
     and, with ``seen``, the road's elevation under it kept as the start of its first
     counted climb (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
     positions [m]."""
-    for k in range(slots.shape[0]):
+    for k in range(n_new):
         s = slots[k]
         t = tix[k]
         for c in range(sf.shape[1]):

@@ -216,7 +216,7 @@ class EnergyBook:
         admitted = self._admit(ids, type_ids, route_keys, time_s)
         if admitted is None:
             return
-        _, slots, tix = admitted
+        slots, tix = np.array(admitted[1], dtype=np.int64), np.array(admitted[2], dtype=np.int64)
         types = self._type_arrays
         self.table.reset(slots, types.battery_capacity_wh[tix], types.initial_charge_wh[tix])
         self.slot_types[slots] = tix
@@ -225,8 +225,8 @@ class EnergyBook:
         """The bookkeeping of :meth:`depart` without the slots' rows: the vehicles of
         known electric vTypes get a slot, their id and report metadata; the others are
         counted as skipped. Returns None (no vehicle admitted) or (their indices in
-        ``ids``, their slots, their vType indices), the last two as int64 arrays; the
-        slots' rows are still to be reset."""
+        ``ids``, their slots, their vType indices), lists of int; the slots' rows are
+        still to be reset."""
         keep, tidx = [], []
         known = self._types
         for k, tid in enumerate(type_ids):
@@ -250,7 +250,7 @@ class EnergyBook:
             slot_id[slot] = vid
             metas[slot] = {"vehicle_id": vid, "vtype": type_ids[k], "route": route_keys[k],
                            "depart_s": float(time_s[k]) if each else time_s}
-        return keep, np.array(slots, dtype=np.int64), np.array(tidx, dtype=np.int64)
+        return keep, slots, tidx
 
     def close(self, ids, time_s: float, status: str) -> None:
         """Close the slots of vehicles that left (``arrived``, ``removed``, ``running``)."""

@@ -285,6 +285,7 @@ class CompiledStepper(NumpyStepper):
         lis._load_kernels()  # ImportError without the ahead-of-time module and numba
         self.k = lis._kernels
         lis._cs.kernels = self.k  # the compute set's holes filled in one pass
+        self._slot_buf = self._tix_buf = np.zeros(0, np.int64)  # depart_compiled's
 
     def seen_at(self, slots, lane_code, pos_m) -> None:
         lis = self.lis
@@ -325,9 +326,17 @@ class CompiledStepper(NumpyStepper):
             rows = np.add(keep, n0)
             for name in ("handle", "lane_code", "lane_pos", "last_speed"):
                 c[name][n0:n0 + k] = c[name][rows]
+        # the slots and vTypes into reused buffers, element by element (as the arrivals
+        # move rows: no new array right after SUMO's step)
+        if self._slot_buf.size < k:
+            self._slot_buf, self._tix_buf = np.empty(2 * k, np.int64), np.empty(2 * k, np.int64)
+        sb, tb = self._slot_buf, self._tix_buf
+        for j in range(k):
+            sb[j] = slots[j]
+            tb[j] = tix[j]
         t, types = lis.table, lis._type_arrays
         self.k.open_join(
-            slots, tix, n0, t.floats, t.ints, t.active, t.depleted, t.FRESH_FLOATS,
+            k, sb, tb, n0, t.floats, t.ints, t.active, t.depleted, t.FRESH_FLOATS,
             t.FRESH_INTS, types.battery_capacity_wh, types.initial_charge_wh, lis.slot_types,
             c["slot"], c["vtype"], c["traced"], c["lane_code"], c["lane_pos"], c["lane_end"],
             lis._lane_end, lis.exact_climb and lis._need_pos, lis._lane_rows, lis._piece_rows)
