@@ -52,6 +52,15 @@
 // (the lanes of bind_lanes, found by MSLane::dictionary). It uses the state changes
 // without consuming them, so it may come before or after read_speeds.
 //
+// read_advance(...) is read_speeds followed, for the same rows and while their vehicle
+// objects are at hand, by the lane tracking of the listener's lane_reads="on-change"
+// (positions advanced by v * dt, vehicles moved on to a lane's single successor, the
+// lanes near their end and a rotating few positions read as read_lanes_at reads them,
+// the reads checked and stored): the rules of roadload.physics.kernel.advance_positions,
+// strays and check_rereads (docs/DEVELOPING.md: "After SUMO's step everything is cold").
+// depart_info(...) returns the departed vehicles' vType ids and route keys and, through
+// the objects, writes their handles, lanes, positions and speeds at the rows asked for.
+//
 // step(t) calls libsumo::Simulation::step(double), what libsumo.simulationStep calls, but
 // releases Python's GIL while SUMO computes (SWIG's wrapper holds it), so that another
 // Python thread can run meanwhile (roadload.cli.run imports the report modules during a

@@ -14,7 +14,9 @@ Per step, for all vehicles at once:
    when asked for, SUMO's acceleration with ``accel_source="sumo"``; by default the
    acceleration is the change of speed over the step, which is what SUMO reports); the
    lanes and lane positions are tracked and read only where they may have changed
-   (``lane_reads``);
+   (``lane_reads``); with the compiled step and SUMO's vehicle objects the speeds and
+   the tracking are one pass of the adapter's module
+   (:meth:`roadload.sim.adapter.StateReader.read_advance`, :attr:`RoadLoadListener.reads_advance`);
 3. the step's physics and accounting for all vehicles, by the stepper chosen at
    construction: :class:`CompiledStepper` (default), one compiled pass over the
    vehicles (:func:`roadload.physics.kernel.step_account`, compiled ahead of time at
@@ -274,9 +276,10 @@ class CompiledStepper(NumpyStepper):
     """The listener's per-step work in the compiled loops of :mod:`roadload.physics.kernel`
     (the default): the book's :meth:`~roadload.sim.book.EnergyBook.account_compiled`,
     :func:`~roadload.physics.kernel.advance_positions`, :func:`~roadload.physics.kernel.strays`,
-    :func:`~roadload.physics.kernel.check_rereads` and the departures in one pass
-    (:func:`~roadload.physics.kernel.open_join`). Raises ImportError where neither the
-    ahead-of-time module nor numba is available."""
+    :func:`~roadload.physics.kernel.check_rereads` (or, with SUMO's vehicle objects, the
+    reader's one pass, :meth:`roadload.sim.adapter.StateReader.read_advance`) and the
+    departures in one pass (:func:`~roadload.physics.kernel.open_join`). Raises
+    ImportError where neither the ahead-of-time module nor numba is available."""
 
     compiled = True
 
