@@ -76,7 +76,8 @@ loads the compiled loops), the first step, then every step with the listener's t
 SUMO's time summed separately (the per-step breakdown), and the reports, in wall and CPU
 time; "start-up beyond SUMO" sums the phases before the first step that a bare libsumo
 loop does not have (with the lane index from its cache, as in every run after the first
-on a network), "end beyond SUMO" those after the last. It also times, in fresh
+on a network), "end beyond SUMO" those after the last (the listener's finish, the
+reports; SUMO's own close, which the bare loop has too, is SUMO's). It also times, in fresh
 processes, the load of the compiled loops built ahead of time (what a run does) and, for
 comparison, numba's import and the first call of each function it compiles at run time
 (``ROADLOAD_KERNEL=jit``).
@@ -447,15 +448,16 @@ while conn.running():
     c = time.perf_counter()
     n_sumo += b - a; n_lis += c - b; steps += 1
 mark("steps 2.. (SUMO + listener)")
-lis.finish(); conn.close(); mark("finish, close")
+lis.finish(); mark("listener finish (the running vehicles closed)")
+conn.close(); mark("close [SUMO]")  # libsumo.close, as the bare loop's (and the log's fd)
 from roadload.cli.run import write_book_reports
 import roadload.io.reports; mark("import reports (what the background import left)")
 write_book_reports(lis, "report", status="complete", end_time_s=lis.time_s, source="run")
 mark("reports written")
 beyond = [k for k in T if "[SUMO]" not in k and "cold" not in k and not k.startswith("steps")
           and isinstance(T[k], list)]
-ends = ("finish, close", "import reports (what the background import left)",
-        "reports written")
+ends = ("listener finish (the running vehicles closed)",
+        "import reports (what the background import left)", "reports written")
 for name, keys in (("start-up beyond SUMO (warm cache)", [k for k in beyond if k not in ends]),
                    ("end beyond SUMO", [k for k in beyond if k in ends]),
                    ("start-up and end beyond SUMO (warm cache)", beyond)):
