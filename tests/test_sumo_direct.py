@@ -495,25 +495,26 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
         assert by_swig[:2] == info[:2]
         assert_array_equal(by_swig.speeds, info.speeds)
         assert_array_equal(info.speeds, [v.getSpeed(i) for i in ids])
-        assert info.lane_codes is None
+        assert info._fields == ("type_ids", "route_keys", "speeds")  # (no places read)
         keys.update(info.route_keys)
-        placed = objects.depart_info(ids, places=True)
-        assert placed[:2] == info[:2]
-        assert_array_equal(placed.speeds, info.speeds)
-        assert_array_equal(placed.lane_codes, [code_of.get(v.getLaneID(i), -1) for i in ids])
-        assert_array_equal(placed.lane_pos_m, [v.getLanePosition(i) for i in ids])
-        assert (placed.handles != 0).all()
+        m = len(ids)
+        handles, codes = np.zeros(m, dtype=np.int64), np.empty(m, dtype=np.int64)
+        pos, speeds = np.empty(m), np.empty(m)
+        assert objects.depart_into(ids, handles, codes, pos, speeds, 0) == tuple(info[:2])
+        assert_array_equal(speeds, info.speeds)
+        assert_array_equal(codes, [code_of.get(v.getLaneID(i), -1) for i in ids])
+        assert_array_equal(pos, [v.getLanePosition(i) for i in ids])
+        assert (handles != 0).all()
         # into the rows 3, 4, ... of longer arrays, as the listener's compute set
         n = len(ids) + 5
         cols = (np.full(n, 7, np.int64), np.full(n, 7, np.int64), np.full(n, 7.0),
                 np.full(n, 7.0))
         assert objects.depart_into(ids, *cols, 3) == tuple(info[:2])
-        for col, want in zip(cols, (placed.handles, placed.lane_codes, placed.lane_pos_m,
-                                    placed.speeds)):
+        for col, want in zip(cols, (handles, codes, pos, speeds)):
             assert_array_equal(col[3:3 + len(ids)], want)
             assert (col[:3] == 7).all() and (col[3 + len(ids):] == 7).all()
         rows = Rows()
-        rows.ids, rows.handles = list(ids), placed.handles.copy()
+        rows.ids, rows.handles = list(ids), handles.copy()
         assert_array_equal(read_speeds(objects, rows), info.speeds)
         departed += len(ids)
         ev = reader.events()
@@ -533,14 +534,15 @@ def test_departure_info_in_one_call_is_libsumos(hilltown):
     with pytest.raises(TypeError, match="go together"):
         _sumo_direct.depart_info([], np.zeros(0, np.int64))
     with pytest.raises(conn.api.TraCIException, match="not known"):
-        objects.depart_info(["no-such-car"], places=True)
+        objects.depart_into(["no-such-car"], np.zeros(1, np.int64), np.zeros(1, np.int64),
+                            np.zeros(1), np.zeros(1), 0)
 
 
 @pytest.mark.sumo
 def test_a_subscriptions_reader_reads_its_subscriptions_not_the_objects(hilltown):
     """A reader in subscriptions mode on libsumo (where the objects are available):
-    departures are subscribed, also when the places are asked for, and the speeds come
-    from the subscriptions, handles or not."""
+    departures are subscribed, also when their places are read (no object handle
+    kept), and the speeds come from the subscriptions, handles or not."""
     conn = hilltown
     reader = adapter.StateReader(conn, mode="subscriptions")
     assert conn._objects and reader._read_speeds is None
@@ -548,8 +550,12 @@ def test_a_subscriptions_reader_reads_its_subscriptions_not_the_objects(hilltown
     while not ids:
         conn.step()
         ids = list(conn.api.simulation.getDepartedIDList())
-    info = reader.depart_info(ids, places=True)
-    assert info.lane_codes is None
+    n = len(ids)
+    handles = np.full(n, 7, dtype=np.int64)
+    codes, pos, speeds = np.empty(n, dtype=np.int64), np.empty(n), np.empty(n)
+    reader.depart_into(ids, handles, codes, pos, speeds, 0)
+    assert (handles == 0).all()  # no vehicle object kept
+    assert_array_equal(pos, [conn.api.vehicle.getLanePosition(v) for v in ids])
     conn.step()
     st = reader.read(ids, handles=np.zeros(len(ids), dtype=np.int64))
     assert_array_equal(st.speed_mps, [conn.api.vehicle.getSpeed(v) for v in ids])

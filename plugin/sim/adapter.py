@@ -467,16 +467,12 @@ class Advance(NamedTuple):
 
 class DepartInfo(NamedTuple):
     """Per departed vehicle: type id, route key (:func:`route_key`) and the speed it was
-    inserted with; with ``places`` (:meth:`StateReader.depart_info`) also its lane code
-    and lane position (:meth:`StateReader.lane_codes_at`) and its handle
-    (:meth:`StateReader.read`), else None."""
+    inserted with (:meth:`StateReader.depart_info`; with the places and handles:
+    :meth:`StateReader.depart_into`)."""
 
     type_ids: list
     route_keys: list
     speeds: np.ndarray
-    lane_codes: np.ndarray | None = None
-    lane_pos_m: np.ndarray | None = None
-    handles: np.ndarray | None = None
 
 
 def route_key(route_id: str, edges) -> str:
@@ -626,15 +622,8 @@ class StateReader:
         dep, arr, t_start, t_end = self._events
         return StepEvents(dep(), arr(), t_start(), t_end())
 
-    def depart_info(self, ids, places: bool = False) -> DepartInfo:
-        """:class:`DepartInfo` of ``ids``; ``places``: with their lane codes, positions
-        and handles where the reader reads SUMO's vehicle objects (all in one call)."""
-        if places and self._read_speeds is not None:
-            n = len(ids)
-            handles, codes = np.zeros(n, dtype=np.int64), np.empty(n, dtype=np.int64)
-            pos, speeds = np.empty(n), np.empty(n)
-            types, keys = self.depart_into(ids, handles, codes, pos, speeds, 0)
-            return DepartInfo(types, keys, speeds, codes, pos, handles)
+    def depart_info(self, ids) -> DepartInfo:
+        """:class:`DepartInfo` of ``ids`` (subscribing them in subscriptions mode)."""
         mod = direct(self.conn)
         if mod is not None:  # one call, no Python string for every edge of the routes
             types, keys = mod.depart_info(ids)
