@@ -547,13 +547,16 @@ bool for_each_vehicle(PyObject* ids, Py_ssize_t n, long long* handles, const Val
 }
 
 // The arguments common to the object reads: ids, the handles buffer, the epoch and token.
-bool object_read_start(PyObject* ids, PyObject* handles_obj, Buffer& handles) {
+// row: the ids' rows start there in the caller's buffers (depart_info), which need as
+// many more entries.
+bool object_read_start(PyObject* ids, PyObject* handles_obj, Buffer& handles,
+                       Py_ssize_t row = 0) {
     if (!have_objects || getters.empty()) {
         PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
         return false;
     }
     if (!check_ids(ids)) return false;
-    return handles.get<long long>(handles_obj, "qlL", PySequence_Fast_GET_SIZE(ids),
+    return handles.get<long long>(handles_obj, "qlL", row + PySequence_Fast_GET_SIZE(ids),
                                   "handles");
 }
 
@@ -921,11 +924,7 @@ PyObject* depart_info(PyObject*, PyObject* args) {
             return nullptr;
         }
         Validity v;  // keeps the module's clock, lanes and listener current
-        if (!have_objects || getters.empty()) {
-            PyErr_SetString(PyExc_RuntimeError, "the vehicle objects are not bound");
-            return nullptr;
-        }
-        if (!handles_buf.get<long long>(handles_obj, "qlL", row + n, "handles") ||
+        if (!object_read_start(ids, handles_obj, handles_buf, row) ||
             !codes_buf.get<long long>(codes_obj, "qlL", row + n, "codes") ||
             !pos_buf.get<double>(pos_obj, "d", row + n, "pos") ||
             !speeds_buf.get<double>(speeds_obj, "d", row + n, "speeds") ||
