@@ -235,6 +235,30 @@ def test_a_failing_run_is_reported_and_the_others_complete(tmp_path, engine):
     assert len(list((out / "store").glob("*.parquet"))) == 2
 
 
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # (the point)
+def test_a_ctrl_c_inside_a_gc_callback_is_not_lost():
+    """Python ignores an exception raised in a garbage-collection callback (distributed
+    registers one): the KeyboardInterrupt of a SIGINT that arrives there is swallowed,
+    and the sweep would run on (seen once in CI). Engine.map notes the signal as well."""
+    import gc
+
+    from roadload.study.engine import _sigint_noted
+
+    def in_gc(phase, info):
+        if phase == "start":
+            signal.raise_signal(signal.SIGINT)
+
+    before = signal.getsignal(signal.SIGINT)
+    with _sigint_noted() as noted:
+        gc.callbacks.append(in_gc)
+        try:
+            gc.collect()  # the KeyboardInterrupt is raised, and ignored, in the callback
+        finally:
+            gc.callbacks.remove(in_gc)
+    assert noted == [signal.SIGINT]
+    assert signal.getsignal(signal.SIGINT) is before
+
+
 @pytest.mark.sumo
 def test_resume_after_an_interrupted_sweep(tmp_path, engine):
     spec = write_spec(tmp_path, "end = 60\nseeds = [1, 2, 3, 4, 5, 6]\n")

@@ -174,6 +174,37 @@ def _quiet_dask() -> dict:
 
 
 @contextlib.contextmanager
+def _sigint_handled_by(handler):
+    """SIGINT handled by ``handler`` while in it, in the main thread (elsewhere, where
+    Python sets no signal handlers, nothing changes); the previous handler after."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+@contextlib.contextmanager
+def _sigint_noted():
+    """While in it, a SIGINT raises KeyboardInterrupt as Python's own handler does, and
+    is also noted in the list it yields: Python ignores an exception raised inside a
+    garbage-collection callback (distributed has one), so a Ctrl-C that arrives there
+    would otherwise be lost and the runs go on (seen once in CI). Outside the main
+    thread the list stays empty."""
+    noted: list = []
+
+    def on_sigint(signum, frame):
+        noted.append(signum)
+        raise KeyboardInterrupt
+
+    with _sigint_handled_by(on_sigint):
+        yield noted
+
+
+@contextlib.contextmanager
 def _sigint_ignored_by_children():
     """Start the worker processes with SIGINT ignored (inherited through exec).
 
@@ -182,14 +213,8 @@ def _sigint_ignored_by_children():
     process alone handles it (cancelling the runs); the workers are closed with the
     cluster. Ctrl-C is ignored during the few seconds the workers take to start.
     """
-    if threading.current_thread() is not threading.main_thread():
+    with _sigint_handled_by(signal.SIG_IGN):
         yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
 
 
 class Engine:
@@ -291,6 +316,7 @@ class Engine:
                        desc="runs")
         in_flight: set = set()
         logs_above_bar = contextlib.nullcontext()
+        stack = contextlib.ExitStack()
         if not progress.disable:  # log lines go above the bar instead of through it
             from tqdm.contrib.logging import logging_redirect_tqdm
             from tqdm.std import tqdm
@@ -322,6 +348,7 @@ class Engine:
 
             submit_more()
             failed = 0
+            sigint = stack.enter_context(_sigint_noted())
             for future in finished:
                 in_flight.discard(future)
                 outcome = self._outcome(future)
@@ -336,7 +363,11 @@ class Engine:
                 progress.update(1)
                 if failed:
                     progress.set_postfix_str(f"{failed} failed", refresh=False)
+                if sigint:  # a Ctrl-C whose KeyboardInterrupt was swallowed (_sigint_noted)
+                    raise KeyboardInterrupt
                 submit_more()
+            if sigint:
+                raise KeyboardInterrupt
         except KeyboardInterrupt:
             self.interrupted = True
             # closing the cluster now breaks its connections: nothing of that is news
@@ -348,6 +379,7 @@ class Engine:
             log.warning("interrupted: %d of %d runs finished, %d cancelled", len(outcomes),
                         len(tasks), len(tasks) - len(outcomes))
         finally:
+            stack.close()
             progress.close()
             logs_above_bar.__exit__(None, None, None)
         return [outcomes[i] for i in sorted(outcomes)]
