@@ -34,7 +34,8 @@ Ctrl-C
     Cancels the runs that have not finished, keeps the ones that have (they were
     handed to ``on_result`` as they finished) and sets :attr:`Engine.interrupted`. The
     local workers ignore SIGINT (a terminal sends it to every process of the group), so
-    that only this process handles it.
+    that only this process handles it; the signal is noted besides its KeyboardInterrupt,
+    which Python swallows where it arrives in a garbage-collection callback.
 Progress
     One bar of finished runs on a terminal (:mod:`roadload.io.progress`).
 Noise
