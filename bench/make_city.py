@@ -15,7 +15,7 @@ at least 1 km, validated by duarouter), every vehicle the same battery-electric
 too). An OD file of 8 pairs (``city.od.xml``) is written for ``roadload compare``.
 
 It writes into DIR (default ``$ROADLOAD_CITY_DIR`` or ``/tmp/roadload-city``):
-``city.net.xml``, ``city.rou.xml``, ``ev.add.xml``, ``city.sumocfg`` (1 s steps,
+``city.net.xml``, ``city.rou.xml`` (with the vType), ``ev.add.xml``, ``city.sumocfg`` (1 s steps,
 ``--time-to-teleport 300``), ``city.od.xml``. Built files are kept; a second call with
 the same arguments does nothing.
 """
@@ -117,8 +117,8 @@ def build(d: Path, period: float = 0.7, end: float = 1800.0, seed: int = 1) -> P
 <configuration>
     <input>
         <net-file value="city.net.xml"/>
+        <!-- the vType is in the routes: duarouter (randomTrips --validate) writes it there -->
         <route-files value="city.rou.xml"/>
-        <additional-files value="ev.add.xml"/>
     </input>
     <time><begin value="0"/><end value="{end:g}"/><step-length value="1"/></time>
     <processing><time-to-teleport value="300"/></processing>
