@@ -117,7 +117,7 @@ def build(d: Path, period: float = 0.7, end: float = 1800.0, seed: int = 1) -> P
 <configuration>
     <input>
         <net-file value="city.net.xml"/>
-        <!-- the vType is in the routes: duarouter (randomTrips --validate) writes it there -->
+        <!-- the vType is in the routes: duarouter (randomTrips validate) writes it there -->
         <route-files value="city.rou.xml"/>
     </input>
     <time><begin value="0"/><end value="{end:g}"/><step-length value="1"/></time>
