@@ -2,13 +2,14 @@
 
 Everything else about the package is in pyproject.toml. This adds
 
-- ``roadload.physics._kernel_aot``: the listener's per-step loops
-  (plugin/physics/kernel.py) compiled by numba.pycc at installation, so that a run does
-  not import numba (plugin/physics/aot.py says why and how). numba and NumPy come from
+- ``roadload.sim._kernel_aot``: the listener's per-step loops
+  (plugin/physics/kernel.py, plugin/sim/loops.py) compiled by numba.pycc at
+  installation, so that a run does not import numba (plugin/_build/aot.py says why and
+  how). numba and NumPy come from
   ``[build-system] requires``; a C compiler and the Python headers are needed.
 - ``roadload.sim._sumo_direct`` (Linux): the adapter's bulk reads of vehicle state
-  through libsumo's C++ API (plugin/sim/_sumo_direct.cpp; roadload.sim.adapter says
-  why); a C++ compiler and the Python headers are needed, SUMO's are not.
+  through libsumo's public C++ API (plugin/sim/_sumo_direct.cpp; roadload.sim.adapter
+  says why); a C++ compiler and the Python headers are needed, SUMO's are not.
 
 Where a compilation fails the installation goes on without that module (a warning says
 why): the package then compiles the loops with numba at run time, and reads through
@@ -23,7 +24,7 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
-AOT = "roadload.physics._kernel_aot"
+AOT = "roadload.sim._kernel_aot"
 READS = "roadload.sim._sumo_direct"
 
 
@@ -37,7 +38,7 @@ def _source_package():
         mod = importlib.util.module_from_spec(spec)
         sys.modules["roadload"] = mod
         spec.loader.exec_module(mod)
-    import roadload.physics.aot as aot
+    import roadload._build.aot as aot
 
     return aot
 
@@ -61,8 +62,7 @@ class BuildKernel(build_ext):
 EXTENSIONS = [Extension(AOT, sources=[])]
 if sys.platform.startswith("linux"):  # libsumo's C++ names as g++/libstdc++ spell them
     EXTENSIONS.append(Extension(READS, sources=["plugin/sim/_sumo_direct.cpp"], language="c++",
-                                # (no fused multiply-add: read_advance is SUMO's v·Δt)
-                                extra_compile_args=["-std=c++17", "-O2", "-ffp-contract=off"],
+                                extra_compile_args=["-std=c++17", "-O2"],
                                 libraries=["dl"],
                                 optional=True))
 

@@ -132,15 +132,15 @@ def test_row_flags_do_not_depend_on_the_row_order(scenario):
 
 @pytest.mark.parametrize("with_xy", [True, False])
 def test_row_flags_in_one_compiled_pass_are_the_array_flags(scenario, with_xy):
-    """kernel.fcd_row_flags (rows in time order, each against its vehicle's previous row)
+    """loops.fcd_row_flags (rows in time order, each against its vehicle's previous row)
     gives the flags of the array operations, with and without x/y (the jump test)."""
-    from roadload.physics import aot
+    from roadload.sim import loops
 
     d, cfg = scenario
     df = read_fcd(d / "run-fcd.xml")
     if not with_xy:
         df = df.drop(columns=["x_m", "y_m"])
-    for compiled, arrays in zip(row_flags(df, 1.0, kernels=aot.load()), row_flags(df, 1.0)):
+    for compiled, arrays in zip(row_flags(df, 1.0, kernels=loops.load()), row_flags(df, 1.0)):
         np.testing.assert_array_equal(compiled, arrays)
     assert row_flags(df, 1.0)[1].any() == with_xy  # the teleport here is a jump, no gap
 

@@ -1,9 +1,12 @@
-"""The compiled per-step loops (plugin/physics/kernel.py) against the NumPy functions that
-define the model (roadload.physics.step.evaluate_step and roadload.physics.accounting), without SUMO.
+"""The compiled per-step loops (plugin/physics/kernel.py, plugin/sim/loops.py) against the
+NumPy functions that define the model (roadload.physics.step.evaluate_step and
+roadload.physics.accounting), without SUMO.
 
 Each test without SUMO runs twice: with the loops compiled ahead of time at installation
-(roadload.physics._kernel_aot, what a run uses) and with numba's at run time
-(ROADLOAD_KERNEL=aot / jit, roadload.physics.aot).
+(roadload.sim._kernel_aot, what a run uses; skipped where it was not built, unless
+ROADLOAD_REQUIRE_BUILT=1) and with numba's at run time (ROADLOAD_KERNEL=aot / jit,
+roadload.sim.loops.load); the lane tracking's loops also uncompiled (what the NumPy
+stepper runs).
 
 Two EnergyBooks get the same vehicles and the same steps; one books them with
 EnergyBook.account (NumPy), the other with EnergyBook.account_compiled. Every
@@ -17,13 +20,14 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 
+import built
 from roadload.elevation.lane_index import LaneIndex
 from roadload.io import vtypes
-from roadload.physics import aot
 from roadload.physics.accounting import INT_COLUMNS
 from roadload.physics.constants import DEFAULT_SETTINGS, MODEL_NOTES_SUMO_RULE, SUMO_COMPAT
 from roadload.sim.book import EnergyBook
-from roadload.sim.listener import LANE_CHECK_EVERY, LANE_END_MARGIN_M, RoadLoadListener
+from roadload.sim import loops
+from roadload.sim.listener import LANE_CHECK_EVERY, LANE_END_MARGIN_M
 from roadload.physics.vehicle import VehicleParams
 
 RTOL = 1e-12
@@ -32,10 +36,23 @@ RTOL = 1e-12
 @pytest.fixture(params=["aot", "jit"])
 def fused(request, monkeypatch):
     """The compiled loops of one kind; the books built in the test load the same kind."""
+    if request.param == "aot":
+        built.aot_loops()  # (skip or fail where it was not built)
     monkeypatch.setenv("ROADLOAD_KERNEL", request.param)
-    ns = aot.load()
+    ns = loops.load()
     assert ns.source == request.param
     return ns
+
+
+@pytest.fixture(params=["aot", "jit", "python"])
+def tracking(request, monkeypatch):
+    """The lane tracking's loops: compiled either way, or uncompiled (NumpyStepper's)."""
+    if request.param == "python":
+        return loops.PLAIN
+    if request.param == "aot":
+        built.aot_loops()
+    monkeypatch.setenv("ROADLOAD_KERNEL", request.param)
+    return loops.load()
 
 TYPES = {
     # front drive, SUMO defaults
@@ -198,9 +215,10 @@ def test_flat_network_and_empty_step(fused):
     assert (ref.table.grade_j[s] == 0).all()
 
 
-def test_advance_and_reread_checks_match_the_listener_rules(fused):
-    """advance_positions / check_rereads against the rules of RoadLoadListener._advance
-    and _moves_as_predicted, written out here."""
+def test_advance_and_reread_checks_match_the_listener_rules(tracking):
+    """advance_positions / strays / check_rereads against the rules of
+    lane_reads="on-change" (RoadLoadListener._advance), written out here."""
+    fused = tracking
     rng = np.random.default_rng(3)
     n = 300
     # four lanes: 0 and 1 end in junction lane 2 (predictable: one successor), which
@@ -264,9 +282,6 @@ def test_advance_and_reread_checks_match_the_listener_rules(fused):
                                        end_by_code, LANE_END_MARGIN_M, 1e-6)
         assert_array_equal(c3, code)  # nothing stored
         assert_array_equal(p3, p)
-        assert RoadLoadListener._moves_as_predicted(
-            type("L", (), {"_code_edge": code_edge, "_lane_end": end_by_code})(),
-            code[idx], p[idx], *bad) is False
 
 
 @pytest.mark.parametrize("seen", [False, True], ids=["flat", "climb"])
@@ -306,14 +321,13 @@ def test_departures_open_and_join_as_the_numpy_path_does(seen, fused):
         z = np.empty(3)
         fused.elevations(code, pos, ref._lane_rows, ref._piece_rows, z)
         t.z_prev_m[slots] = z
-    # the compiled pass: the reader writes speeds, places and handles into the next rows
+    # the compiled pass: the reader writes speeds and places into the next rows
     # (StateReader.depart_into), open_join completes them, the listener sets the traced
     t, c = tables[1], sets[1]
     n0 = c.reserve(3)
     cols = c.cols
     rows = slice(n0, n0 + 3)
     cols["last_speed"][rows], cols["lane_code"][rows], cols["lane_pos"][rows] = speed, code, pos
-    cols["handle"][rows] = 0
     cols["traced"][rows] = True  # (what a gone vehicle left there)
     # (the first 3 of longer buffers, as the listener reuses them)
     fused.open_join(3, np.append(slots, 6), np.append(tix, 0), n0, t.floats, t.ints, t.active,
@@ -356,6 +370,9 @@ def test_compiled_listener_reports_what_the_numpy_listener_reports(wind):
     (lc, mc, tc), (ln, mn, tn) = res[True], res[False]
     assert len(mc) > 100 and [m["vehicle_id"] for m in mc] == [m["vehicle_id"] for m in mn]
     assert sum(m["status"] == "arrived" for m in mc) > 20
+    # the lane tracking: the same loops, compiled and not, read the same lanes
+    counts = [(x.lane_rereads, x.lane_checks, x.lane_predictions) for x in (lc, ln)]
+    assert counts[0] == counts[1] and min(counts[0]) > 50, counts
     for k in tn:
         assert_allclose(tc[k], tn[k], rtol=1e-9, atol=1e-6, err_msg=k)
     for name in ("battery_j", "wheel_j", "distance_m", "time_s", "traversals"):
@@ -399,39 +416,13 @@ def test_tracked_lanes_and_positions_are_sumos():
 
 
 @pytest.mark.sumo
-def test_one_pass_over_the_vehicle_objects_tracks_lanes_as_the_separate_loops_do():
-    """The speeds and the lane tracking in one pass over SUMO's vehicle objects
-    (StateReader.read_advance, the default) against the separate reads and compiled
-    loops (advance_positions, strays, check_rereads): hilltown traffic, the same
-    totals, edge tables and lane reads to the bit."""
-    from pathlib import Path
-
-    from roadload.sim.runner import RunOptions, run
-
-    def separate(lis, time_s):
-        lis.reads_advance = False  # (set after the first step, before any vehicle is computed)
-
-    cfg = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown" / "hilltown.sumocfg"
-    one, two = (run(RunOptions(config=cfg, end_s=300.0, hooks=hooks, progress=False))
-                for hooks in ((), (separate,)))
-    a, b = one.listener, two.listener
-    assert a.reads_advance and a.reader.advances and not b.reads_advance
-    counts = [(x.lane_rereads, x.lane_checks, x.lane_predictions) for x in (a, b)]
-    assert counts[0] == counts[1] and min(counts[0]) > 50, counts
-    (ma, ta), (mb, tb) = a.vehicle_totals(), b.vehicle_totals()
-    assert ma == mb and len(ma) > 100
-    for k in ta:
-        assert_array_equal(ta[k], tb[k], err_msg=k)
-    assert_array_equal(a.edges.floats, b.edges.floats)
-    assert_array_equal(a.edges.traversals, b.edges.traversals)
-
-
-@pytest.mark.sumo
 def test_without_numba_the_listener_runs_the_ahead_of_time_loops_or_the_numpy_step(
         tmp_path, monkeypatch, caplog):
     """numba missing (or broken): the loops built at installation run as before, with the
     same totals; without those too, one warning, and the NumPy step gives the same totals."""
     import sys
+
+    built.aot_loops()  # (skip or fail where it was not built)
 
     from roadload.sim.runner import RunOptions, run
     from sumo_builders import hill_scenario
@@ -445,8 +436,10 @@ def test_without_numba_the_listener_runs_the_ahead_of_time_loops_or_the_numpy_st
     monkeypatch.setitem(sys.modules, "numba", None)
     aot_only = run(RunOptions(config=cfg, surfaces=False, progress=False))
     assert aot_only.listener.fused and aot_only.listener._kernels.source == "aot"
-    monkeypatch.setitem(sys.modules, f"roadload.physics.{aot.MODULE}", None)
-    monkeypatch.delattr(roadload.physics, aot.MODULE, raising=False)
+    import roadload.sim
+
+    monkeypatch.setitem(sys.modules, f"roadload.sim.{loops.MODULE}", None)
+    monkeypatch.delattr(roadload.sim, loops.MODULE, raising=False)
     res = run(RunOptions(config=cfg, surfaces=False, progress=False))
     assert not res.listener.fused and ref.listener.fused
     assert "the compiled step is not available" in caplog.text

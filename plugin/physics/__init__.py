@@ -8,5 +8,5 @@
 :mod:`~roadload.physics.step` (one step for all vehicles),
 :mod:`~roadload.physics.accounting` (per-vehicle and per-edge energy tables) and
 :mod:`~roadload.physics.kernel` (the same step compiled by numba; ahead of time at
-installation by :mod:`~roadload.physics.aot`).
+installation, :mod:`roadload._build.aot`, loaded by :func:`roadload.sim.loops.load`).
 """

@@ -15,12 +15,10 @@ compiled with numba:
   (:func:`roadload.physics.drivetrain.point_functions` and the drivetrain's road-load
   inputs, compiled: one branch per vehicle on the vType's ``mmpevem`` column), and the
   per-vehicle and per-edge accumulators with the depletion record;
-- :func:`advance_positions`, :func:`strays` and :func:`check_rereads` — the
-  lane-position bookkeeping of ``lane_reads="on-change"``
-  (:class:`roadload.sim.listener.RoadLoadListener`);
-- :func:`open_join` (departed vehicles' slots reset and appended to the compute
-  set), :func:`elevations` (the road's z where vehicles join) and :func:`move_rows`
-  (the compute set's holes filled).
+- :func:`elevations` (the road's z where vehicles join);
+- :func:`compile_functions`, numba applied to plain Python functions of another module
+  as they are (what :func:`roadload.sim.loops.load_jit` does to the listener's
+  bookkeeping loops, :mod:`roadload.sim.loops`).
 
 The physics has one definition, :mod:`roadload.physics.core`; the tests hold the loops
 equal to the NumPy step and accounting (tests/test_fused.py, to 1e-12), which
@@ -32,8 +30,8 @@ No simulator here; numba compiles each function on its first call and caches the
 machine code next to its source file (or in numba's user-wide cache), so only the first
 run after an installation pays the compilation (a few seconds). Runs normally do not
 import this module at all: the installation compiles the same functions ahead of time
-(:mod:`roadload.physics.aot`), and numba at run time is the fallback and the reference
-the tests hold that module to.
+(:mod:`roadload._build.aot`, loaded by :func:`roadload.sim.loops.load`), and numba at
+run time is the fallback and the reference the tests hold that module to.
 """
 
 from __future__ import annotations
@@ -50,15 +48,17 @@ from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from roadload.physics import core, drivetrain
+from roadload.physics import accounting, core, drivetrain, tables
 from roadload.physics.accounting import (FLOAT_COLUMNS, HOT_FLOATS, HOT_INTS, INT_COLUMNS,
                                          EdgeTable)
 from roadload.physics.tables import (  # the tables' columns, compile-time constants
     L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY, L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH,
-    P_COS, P_DKAPPA, P_KAPPA, P_KEY, P_SIN, P_STATION, P_Z, T_AREA, T_AUX, T_CD, T_CD_AREA,
-    T_CRR, T_ETA_GEAR, T_ETA_PROP, T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS,
-    T_MAP, T_MASS, T_MASS_H_OVER_L, T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC,
-    T_P_MAX, T_P_REC, T_RADIUS, T_RES, T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K)
+    S_ACCEL_FROM_SPEED, S_AUX_BEFORE, S_CROSS, S_DT, S_EXACT_CLIMB, S_FLAT, S_G, S_HALF_RHO,
+    S_HEAD, S_ROLL_FACTOR, S_ROLLING_COS, S_SUMO_RULE, S_SUMO_SLOPE, T_AREA, T_AUX, T_CD,
+    T_CD_AREA, T_CRR, T_ETA_GEAR, T_ETA_PROP, T_ETA_REC, T_FRONT_SHARE, T_GEAR,
+    T_INERTIAL_MASS, T_MAP, T_MASS, T_MASS_H_OVER_L, T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK,
+    T_M_MAX, T_M_REC, T_P_MAX, T_P_REC, T_RADIUS, T_RES, T_ROLL_MASS, T_THETA, T_VOLT,
+    T_YAW_K)
 
 _JIT = dict(nogil=True, error_model="numpy")
 
@@ -110,34 +110,38 @@ def _prefetch_lines(arr, row, nbytes):
     _prefetch_at(arr, row, nbytes - 1)
 
 
-def _jit(fn):
+def _jit(fn, cache: bool = True):
     """numba's ``njit``, its machine code cached beside the function's source file (or in
-    numba's user-wide cache directory); where neither can be written, compiled in each
-    process."""
+    numba's user-wide cache directory); where neither can be written (or without
+    ``cache``), compiled in each process."""
     try:
-        return njit(cache=True, **_JIT)(fn)
+        return njit(cache=cache, **_JIT)(fn)
     except RuntimeError:  # numba: "cannot cache function ...: no locator available"
         return njit(cache=False, **_JIT)(fn)
 
 
-def _compile_core():
-    """``numba.njit`` applied to the functions of :mod:`roadload.physics.core` themselves
-    (:data:`roadload.physics.core.FUNCTIONS`), as pvlib compiles its ``spa`` module: each
-    is a copy of the Python function whose globals name the compiled versions of the
-    others, so a compiled function calls compiled ones. The NumPy functions stay as
-    they are."""
-    scope = dict(vars(core))
-    for name in core.FUNCTIONS:
-        fn = getattr(core, name)
+def compile_functions(module, names, uncached=(), **overrides):
+    """``numba.njit`` applied to the plain Python functions ``names`` of ``module``
+    themselves, as pvlib compiles its ``spa`` module: each is a copy of the Python
+    function whose globals name the compiled versions of the others (and ``overrides``:
+    global name -> compiled function, for functions of other modules it calls), so a
+    compiled function calls compiled ones; the module's functions stay as they are.
+    ``uncached``: names compiled in each process (numba's cache does not notice a change
+    of a function of another file that they call). Returns a namespace of the compiled
+    functions."""
+    scope = dict(vars(module))
+    scope.update(overrides)
+    for name in names:
+        fn = getattr(module, name)
         twin = types.FunctionType(fn.__code__, scope, fn.__name__, fn.__defaults__,
                                   fn.__closure__)
         twin.__qualname__, twin.__module__, twin.__doc__ = fn.__qualname__, fn.__module__, fn.__doc__
-        scope[name] = _jit(twin)
-    return types.SimpleNamespace(**{name: scope[name] for name in core.FUNCTIONS})
+        scope[name] = _jit(twin, cache=name not in uncached)
+    return types.SimpleNamespace(**{name: scope[name] for name in names})
 
 
 #: The compiled functions of :mod:`roadload.physics.core` (``compiled.road_load`` ...).
-compiled = _compile_core()
+compiled = compile_functions(core, core.FUNCTIONS)
 _kinematics, _road_load, _axle_loads = compiled.kinematics, compiled.road_load, compiled.axle_loads
 _step_energy, _battery_flows = compiled.step_energy, compiled.battery_flows
 _slips, _charge_after = compiled.slips, compiled.charge_after
@@ -148,12 +152,14 @@ _loss_at, _drive_point = drivetrain.point_functions(_jit)
 _sumo_traction = _jit(drivetrain.sumo_traction)
 _wheel_input = _jit(drivetrain.wheel_input)
 
-#: A digest of :mod:`roadload.physics.core`'s and :mod:`roadload.physics.drivetrain`'s source. The loops below close over it, so
-#: that numba's cache key for them (their bytecode and their closure's values) changes
-#: with core: numba cannot see that machine code it cached for this file inlines
-#: functions of another file.
-CORE_DIGEST = hashlib.sha256((inspect.getsource(core) + inspect.getsource(drivetrain))
-                             .encode()).hexdigest()
+#: A digest of the source of the modules whose functions and constants :func:`step_account`
+#: compiles in (:mod:`roadload.physics.core`, :mod:`~roadload.physics.drivetrain`,
+#: :mod:`~roadload.physics.tables`, :mod:`~roadload.physics.accounting`). The loop closes
+#: over it, so that numba's cache key for it (its bytecode and its closure's values)
+#: changes with them: numba cannot see that machine code it cached for this file
+#: inlines functions of another file.
+CORE_DIGEST = hashlib.sha256("".join(inspect.getsource(m) for m in (
+    core, drivetrain, tables, accounting)).encode()).hexdigest()
 
 # columns of roadload.physics.accounting.SlotTable's per-slot rows (compile-time constants)
 (_BATTERY, _TRACTION, _REGEN, _AUX, _FRICTION, _WHEEL, _ROLL, _GRADE, _AERO, _INERTIA,
@@ -178,45 +184,8 @@ _E_BATTERY, _E_WHEEL, _E_DISTANCE, _E_TIME = (EdgeTable.COLUMNS.index(c) for c i
     "battery_j", "wheel_j", "distance_m", "time_s"))
 
 
-@_jit
-def _road_at(c, pos, lanes, pieces, hint):
-    """(sin θ, cos θ, κ, z, piece) at lane code ``c``, lane position ``pos``
-    (:meth:`roadload.elevation.lane_index.LaneIndex.lookup` for one vehicle; unknown lane:
-    (0, 1, 0, NaN, −1)). ``hint``: a piece row to start from (the vehicle's last, −1:
-    none); the piece found is the same whatever it is."""
-    if c < 0 or c >= lanes.shape[0]:
-        return 0.0, 1.0, 0.0, np.nan, -1
-    off = min(pos * lanes[c, L_GEOMETRY], lanes[c, L_SHAPE_LENGTH])
-    off = max(off, 0.0)
-    key = lanes[c, L_BASE] + off
-    # the last point at or before key among the lane's points (searchsorted "right" − 1
-    # on the flattened stations: the key always falls within its own lane's points)
-    lo = int(lanes[c, L_FIRST])
-    end = int(lanes[c, L_END])
-    hi = end
-    if lo <= hint < end and pieces[hint, P_KEY] <= key:
-        # from the last piece forward (a standing vehicle stays on it, a moving one
-        # passes a few in a step): the stations do not decrease within a lane, so the
-        # last point at or before key is at or after the hint
-        lo = hint + 1
-        for _ in range(4):
-            if lo >= end or pieces[lo, P_KEY] > key:
-                hi = lo
-                break
-            lo += 1
-    while lo < hi:
-        mid = (lo + hi) >> 1
-        if pieces[mid, P_KEY] <= key:
-            lo = mid + 1
-        else:
-            hi = mid
-    j = min(lo - 1, end - 2)
-    along = off - pieces[j, P_STATION]
-    kappa = pieces[j, P_DKAPPA] * along
-    kappa += pieces[j, P_KAPPA]
-    z = pieces[j, P_SIN] * along
-    z += pieces[j, P_Z]
-    return pieces[j, P_SIN], pieces[j, P_COS], kappa, z, lo - 1
+#: :func:`roadload.physics.tables.road_at` compiled: the road under one vehicle.
+road_at = _road_at = _jit(tables.road_at)
 
 
 @_jit
@@ -228,14 +197,14 @@ def elevations(code, pos, lanes, pieces, out):
 
 def _step_account(digest=CORE_DIGEST):
     def step_account(
-            # the step
-            dt, time_s, n_vehicles, speed, accel, last_speed, accel_from_speed, code, pos,
-            slots, vtype,
-            # the road: flat (no lookup), exact climb, SUMO's slope given; the wind
-            flat, exact_climb, grade_given, sin_in, cos_in, have_head, head, have_cross,
-            cross,
-            # settings: g, ½ρ, cos θ on rolling, SUMO's rule, P_aux before η, surfaces
-            g, half_rho, rolling_cos, rule_sumo, aux_before, have_roll_factor,
+            # the step: its vehicles (the first n_vehicles entries of the per-vehicle
+            # arrays), its time [s]; their speed, acceleration, speed at the last step,
+            # lane code, lane position, slot and vType
+            n_vehicles, time_s, speed, accel, last_speed, code, pos, slots, vtype,
+            # SUMO's slope as sin and cos; the head and cross wind [m/s]
+            sin_in, cos_in, head, cross,
+            # the settings (tables.STEP_COLUMNS, tables.step_settings)
+            settings,
             # the vTypes' parameters (tables.type_columns, TYPE_COLUMNS) and the
             # MMPEVEM loss maps (roadload.physics.drivetrain.MapStack's arrays)
             tp, drive_code, map_n, map_n_len, map_m, map_m_len, map_loss,
@@ -256,15 +225,29 @@ def _step_account(digest=CORE_DIGEST):
         Units as in those functions: speeds m/s, accelerations m/s², lane positions m,
         times s, energies J (charge Wh), forces N. The vehicles are the first
         ``n_vehicles`` entries of the per-vehicle arrays (which may be longer: the
-        listener's whole columns and buffers). ``accel`` is not read when
-        ``accel_from_speed`` (then a = (v − v_last)/Δt and ``last_speed`` becomes v).
-        ``head`` and ``cross`` are read only with ``have_head`` / ``have_cross``,
-        ``sin_in`` and ``cos_in`` only with ``grade_given``. Accumulates into the
+        listener's whole columns and buffers). ``settings`` holds the scalars by name
+        (:data:`roadload.physics.tables.STEP_COLUMNS`). ``accel`` is not read with
+        ``accel_from_speed`` (then a = (v − v_last)/Δt and ``last_speed`` becomes v),
+        ``head`` and ``cross`` only with ``head_wind`` / ``cross_wind``, ``sin_in`` and
+        ``cos_in`` only with ``sumo_slope``. Accumulates into the
         per-slot and per-edge arrays in place, writes each vehicle's climb Δz [m] (NaN
         when not booked exactly) into ``climb_out`` and returns the number of slots
         written to ``hits`` (batteries that ran out in this step).
         """
         digest  # noqa: B018 (numba's cache key: see CORE_DIGEST)
+        dt = settings[S_DT]
+        g = settings[S_G]
+        half_rho = settings[S_HALF_RHO]
+        rolling_cos = settings[S_ROLLING_COS] != 0.0
+        rule_sumo = settings[S_SUMO_RULE] != 0.0
+        aux_before = settings[S_AUX_BEFORE] != 0.0
+        have_roll_factor = settings[S_ROLL_FACTOR] != 0.0
+        exact_climb = settings[S_EXACT_CLIMB] != 0.0
+        grade_given = settings[S_SUMO_SLOPE] != 0.0
+        accel_from_speed = settings[S_ACCEL_FROM_SPEED] != 0.0
+        flat = settings[S_FLAT] != 0.0
+        have_head = settings[S_HEAD] != 0.0
+        have_cross = settings[S_CROSS] != 0.0
         n_hits = 0
         n_lanes = lanes.shape[0]
         for i in range(n_vehicles):
@@ -412,168 +395,3 @@ def _step_account(digest=CORE_DIGEST):
 
 step_account = _jit(_step_account())
 
-
-@_jit
-def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
-                      first_check, every, traced, have_traced, out, out_check):
-    """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
-    crossed into a lane that can only be the next one, and list those whose lane must be
-    read again.
-
-    A vehicle whose position passed the end of its lane (``pos > lane_length[c]``, the
-    test of SUMO's ``MSVehicle::executeMove``) while its lane has a single successor
-    (``successor[c] >= 0``: every junction lane, and a road lane with one connection) is
-    on that successor at ``pos − lane_length[c]`` (SUMO subtracts the same length), unless
-    that is past the successor's end too. The lane and position of the other vehicles
-    within reach of their lane's end (``pos >= lane_end``) and of the traced ones are
-    read again (``out``); of every ``every``-th from ``first_check`` the position is
-    checked (``out_check``). ``code``, ``pos`` and ``lane_end`` are per vehicle;
-    ``successor``, ``lane_length`` and ``end_by_code`` per lane code (``end_by_code``
-    has a last entry for code −1). Returns (entries written to ``out``, to
-    ``out_check``, vehicles moved on). [m], [m/s], [s]"""
-    k = 0
-    k_check = 0
-    n_moved = 0
-    n_lanes = successor.shape[0]
-    for i in range(pos.shape[0]):
-        p = pos[i] + speed[i] * dt
-        pos[i] = p
-        read = have_traced and traced[i]
-        if p >= lane_end[i]:
-            c = code[i]
-            nxt = successor[c] if 0 <= c < n_lanes else -1
-            if nxt >= 0 and p > lane_length[c] and p - lane_length[c] < end_by_code[nxt]:
-                code[i] = nxt
-                pos[i] = p - lane_length[c]
-                lane_end[i] = end_by_code[nxt]
-                n_moved += 1
-            else:
-                read = True
-        if read:
-            out[k] = i
-            k += 1
-        elif i >= first_check and (i - first_check) % every == 0:
-            out_check[k_check] = i
-            k_check += 1
-    return k, k_check, n_moved
-
-
-@_jit
-def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, lane_end,
-              handle):
-    """``a[holes] = a[src]`` for each column of the listener's compute set (one pass
-    instead of one NumPy call per column)."""
-    for k in range(holes.shape[0]):
-        h, j = holes[k], src[k]
-        slot[h] = slot[j]
-        vtype[h] = vtype[j]
-        last_speed[h] = last_speed[j]
-        traced[h] = traced[j]
-        lane_code[h] = lane_code[j]
-        lane_pos[h] = lane_pos[j]
-        lane_end[h] = lane_end[j]
-        handle[h] = handle[j]
-
-
-@_jit
-def open_join(n_new, slots, tix, n0,
-              sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type,
-              cs_slot, cs_vtype, cs_traced, cs_code, cs_pos, cs_end, end_by_code,
-              seen, lanes, pieces):
-    """Departed vehicles (the first ``n_new`` entries of ``slots`` and ``tix``), in one
-    pass: each slot's rows made fresh with its vType's
-    battery (:meth:`roadload.physics.accounting.SlotTable.reset`), and its row ``n0 + k``
-    of the listener's compute set, where the reader has written its lane code, lane
-    position, speed and handle, completed (``_ComputeSet.add``: slot, vType, no trace
-    flag, and the position from which its lane is read again, ``end_by_code[code]``)
-    and, with ``seen``, the road's elevation under it kept as the start of its first
-    counted climb (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
-    positions [m]."""
-    for k in range(n_new):
-        s = slots[k]
-        t = tix[k]
-        for c in range(sf.shape[1]):
-            sf[s, c] = fresh_f[c]
-        for c in range(si.shape[1]):
-            si[s, c] = fresh_i[c]
-        active[s] = True
-        depleted[s] = False
-        sf[s, _CAPACITY] = capacity_wh[t]
-        sf[s, _INITIAL] = initial_wh[t]
-        sf[s, _CHARGE] = initial_wh[t]
-        slot_type[s] = t
-        j = n0 + k
-        c = cs_code[j]
-        cs_slot[j] = s
-        cs_vtype[j] = t
-        cs_traced[j] = False
-        cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
-        if seen:
-            sf[s, _Z_PREV] = _road_at(c, cs_pos[j], lanes, pieces, -1)[3]
-
-
-@_jit
-def strays(idx, read_pos, pos, tol, out):
-    """Of the vehicles ``idx``, those whose read position differs from the advanced one
-    ``pos[idx]`` by more than ``tol`` (into ``out``; returns how many). [m]"""
-    k = 0
-    for j in range(idx.shape[0]):
-        if abs(read_pos[j] - pos[idx[j]]) > tol:
-            out[k] = idx[j]
-            k += 1
-    return k
-
-
-@_jit
-def check_rereads(idx, code, pos, lane_end, read_code, read_pos, code_edge, end_by_code,
-                  margin, tol):
-    """Store the lanes and positions re-read for the vehicles ``idx`` if they are what
-    SUMO's update allows (:meth:`roadload.sim.listener.RoadLoadListener._moves_as_predicted`):
-    on the same edge the advanced position itself, on a new edge the advanced position
-    less at least the old edge's shortest lane. ``code``, ``pos`` and ``lane_end`` are
-    per vehicle, ``code_edge`` and ``end_by_code`` per lane code (their last entry for
-    an unknown lane, code −1). Returns False, storing nothing, if a vehicle moved
-    otherwise. [m]"""
-    last = end_by_code.shape[0] - 1
-    for k in range(idx.shape[0]):
-        i = idx[k]
-        c, rc = code[i], read_code[k]
-        if c < 0 or rc < 0:
-            continue
-        if code_edge[c] == code_edge[rc]:
-            if abs(read_pos[k] - pos[i]) > tol:
-                return False
-        elif read_pos[k] > pos[i] - (end_by_code[c] + margin) + tol:
-            return False
-    for k in range(idx.shape[0]):
-        i = idx[k]
-        rc = read_code[k]
-        code[i] = rc
-        pos[i] = read_pos[k]
-        lane_end[i] = end_by_code[rc] if rc >= 0 else end_by_code[last]
-    return True
-
-
-@_jit
-def fcd_row_flags(code, t, x, y, v, a, have_xy, dt, slack, n_codes, first, tele):
-    """Per row of time-ordered FCD: the first row of its vehicle, and a teleport (a gap in
-    its rows, or, with ``have_xy``, a jump farther than its speed allows) — what
-    :func:`roadload.sim.fcd.row_flags` computes with arrays, in one pass: each row
-    against its vehicle's previous row (``code``: the vehicles' codes 0 .. ``n_codes``
-    − 1). Times [s], x/y [m], speed [m/s], acceleration [m/s²], ``slack`` [m]."""
-    last = np.full(n_codes, -1, dtype=np.int64)
-    for i in range(code.shape[0]):
-        c = code[i]
-        j = last[c]
-        last[c] = i
-        if j < 0:
-            first[i] = True
-            tele[i] = False
-            continue
-        first[i] = False
-        gap = t[i] - t[j] > 1.5 * dt
-        jump = False
-        if have_xy and not gap:  # (speeds and accelerations are numbers: read_fcd)
-            vmax = max(v[i], v[i] - a[i] * dt)
-            jump = np.hypot(x[i] - x[j], y[i] - y[j]) > vmax * dt * 1.05 + slack
-        tele[i] = gap or jump

@@ -1,9 +1,10 @@
 """The tables the compiled loops read: their column names and the functions that build
-them (pure NumPy, no numba).
+them (pure NumPy, no numba), and the lookup of a lane's road in them (:func:`road_at`).
 
-:mod:`roadload.physics.kernel` (numba, compiled at run time) and its ahead-of-time build
-(:mod:`roadload.physics.aot`) index these tables with the column constants below, so the
-listener and the book can build them without importing numba.
+:mod:`roadload.physics.kernel` (numba) and :mod:`roadload.sim.loops` (compiled at run
+time or ahead of time, :func:`roadload.sim.loops.load`) index these tables with the
+column constants below, so the listener and the book can build them without importing
+numba.
 """
 
 from __future__ import annotations
@@ -92,3 +93,70 @@ def piece_rows(lanes) -> np.ndarray:
     _, _, _, _, station, _, table = lanes.kernel_arrays()
     return aligned(np.column_stack([table, station]).reshape(
         len(station), len(PIECE_COLUMNS)))
+
+
+def road_at(c, pos, lanes, pieces, hint):
+    """(sin θ, cos θ, κ, z, piece) at lane code ``c``, lane position ``pos``
+    (:meth:`roadload.elevation.lane_index.LaneIndex.lookup` for one vehicle, on
+    :func:`lane_rows` and :func:`piece_rows`; unknown lane: (0, 1, 0, NaN, −1)).
+    ``hint``: a piece row to start from (the vehicle's last, −1: none); the piece found
+    is the same whatever it is. Plain Python that numba compiles as it is
+    (:data:`roadload.physics.kernel.road_at`). [m], [1/m]"""
+    if c < 0 or c >= lanes.shape[0]:
+        return 0.0, 1.0, 0.0, np.nan, -1
+    off = min(pos * lanes[c, L_GEOMETRY], lanes[c, L_SHAPE_LENGTH])
+    off = max(off, 0.0)
+    key = lanes[c, L_BASE] + off
+    # the last point at or before key among the lane's points (searchsorted "right" − 1
+    # on the flattened stations: the key always falls within its own lane's points)
+    lo = int(lanes[c, L_FIRST])
+    end = int(lanes[c, L_END])
+    hi = end
+    if lo <= hint < end and pieces[hint, P_KEY] <= key:
+        # from the last piece forward (a standing vehicle stays on it, a moving one
+        # passes a few in a step): the stations do not decrease within a lane, so the
+        # last point at or before key is at or after the hint
+        lo = hint + 1
+        for _ in range(4):
+            if lo >= end or pieces[lo, P_KEY] > key:
+                hi = lo
+                break
+            lo += 1
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if pieces[mid, P_KEY] <= key:
+            lo = mid + 1
+        else:
+            hi = mid
+    j = min(lo - 1, end - 2)
+    along = off - pieces[j, P_STATION]
+    kappa = pieces[j, P_DKAPPA] * along
+    kappa += pieces[j, P_KAPPA]
+    z = pieces[j, P_SIN] * along
+    z += pieces[j, P_Z]
+    return pieces[j, P_SIN], pieces[j, P_COS], kappa, z, lo - 1
+
+
+#: Columns of the step's settings (:func:`step_settings`), one float64 array that
+#: :func:`roadload.physics.kernel.step_account` reads: the step length [s], g [m/s²],
+#: ½ρ [kg/m³]; then flags (1.0 / 0.0): cos θ on rolling, SUMO's integration rule, the
+#: auxiliary power before the efficiencies, surface factors on rolling, the exact climb
+#: (m·g·Δz), SUMO's slope given (``sin_in``, ``cos_in``), the acceleration from the
+#: speeds (else ``accel`` is read), a flat road (no lookup), a head wind and a cross wind
+#: given (``head``, ``cross``).
+STEP_COLUMNS = ("dt_s", "g_mps2", "half_rho_kgpm3", "rolling_cos_grade", "sumo_rule",
+                "aux_before_efficiency", "roll_factor", "exact_climb", "sumo_slope",
+                "accel_from_speed", "flat", "head_wind", "cross_wind")
+(S_DT, S_G, S_HALF_RHO, S_ROLLING_COS, S_SUMO_RULE, S_AUX_BEFORE, S_ROLL_FACTOR,
+ S_EXACT_CLIMB, S_SUMO_SLOPE, S_ACCEL_FROM_SPEED, S_FLAT, S_HEAD, S_CROSS) = range(
+    len(STEP_COLUMNS))
+
+
+def step_settings(**values) -> np.ndarray:
+    """The settings array of :data:`STEP_COLUMNS` from their values by name (every
+    column; flags as bool). ``KeyError`` names a missing column, ``TypeError`` an
+    unknown one."""
+    unknown = set(values) - set(STEP_COLUMNS)
+    if unknown:
+        raise TypeError(f"unknown step settings: {', '.join(sorted(unknown))}")
+    return np.array([float(values[c]) for c in STEP_COLUMNS])

@@ -43,23 +43,11 @@ Linux) calls the same C++ functions of libsumo's public API
 module already loaded (the same simulation), for a whole list of ids in one call, into
 NumPy arrays. The values are the same; on the Berlin city (about 860 vehicles at once,
 after SUMO's step) a speed costs about 180 ns a vehicle instead of 360 ns. The module
-also runs SUMO's step with Python's GIL released (:meth:`Connection.step`). Where the
+also runs SUMO's step with Python's GIL released (:meth:`Connection.step`). It calls
+libsumo's public functions only (no SUMO internals, no object layouts). Where the
 module is missing or does not find the functions (another C++ ABI), the reader maps
-SWIG's getters and the step is libsumo's. ``ROADLOAD_LIBSUMO`` chooses (:func:`direct`).
-
-SUMO's vehicle objects, no lookup by id
----------------------------------------
-Most of what is left of a speed read is SUMO's search for the vehicle by id in its
-vehicle dictionary (a ``std::map``): on the city, right after SUMO's step, about 260 ns
-a vehicle, against about 20 ns to read the speed from the vehicle's object. So the
-listener's per-step speed read (:meth:`StateReader.read` with ``handles``) keeps each
-vehicle's object address in a column of its compute set and reads the speed from it as
-``libsumo::Vehicle::getSpeed`` does. These are SUMO's internal (exported) symbols, not
-libsumo's public API: the module checks what it relies on at bind time, and looks a
-vehicle up by id again whenever SUMO has told its vehicle state listeners anything about
-it (SUMO deletes no departed vehicle without telling them first), after a loaded state,
-in another simulation, and when another reader read in between. Without the symbols the
-reads go through the public functions above, with the same values.
+SWIG's getters and the step is libsumo's, with the same values. ``ROADLOAD_LIBSUMO``
+chooses (:func:`direct`).
 """
 
 from __future__ import annotations
@@ -71,7 +59,7 @@ import os
 import subprocess
 import sys
 import tempfile
-from itertools import count, repeat
+from itertools import repeat
 from pathlib import Path
 from typing import NamedTuple
 
@@ -187,7 +175,6 @@ class Connection:
         self._capture = capture
         self._closed = False
         self._direct = False  # roadload.sim._sumo_direct, bound on first use (direct())
-        self._objects = False  # ... and whether it reads SUMO's vehicle objects
         self._step = None  # the step function (Connection.step)
 
     def _guard(self):
@@ -438,37 +425,9 @@ class VehicleState(NamedTuple):
     slope_deg: np.ndarray | None
 
 
-class LaneRules(NamedTuple):
-    """The lane tracking's tables for :meth:`StateReader.read_advance` (the listener's
-    ``lane_reads="on-change"``): per lane code its single successor (−1: none), its
-    length [m]; per lane code and a last entry for code −1, the position from which a
-    vehicle's lane is read again [m] and the lane's edge code; the rotating check's
-    period, the margin before a lane's end [m] and the tolerance of a position [m]."""
-
-    successor: np.ndarray
-    length_m: np.ndarray
-    end_by_code_m: np.ndarray
-    code_edge: np.ndarray
-    every: int
-    margin_m: float
-    tol_m: float
-
-
-class Advance(NamedTuple):
-    """What :meth:`StateReader.read_advance` did: vehicles moved on to a lane's single
-    successor, positions checked, lanes read again, and whether those were all where
-    SUMO's update allows (else none was stored)."""
-
-    moved: int
-    checks: int
-    rereads: int
-    ok: bool
-
-
 class DepartInfo(NamedTuple):
     """Per departed vehicle: type id, route key (:func:`route_key`) and the speed it was
-    inserted with (:meth:`StateReader.depart_info`; with the places and handles:
-    :meth:`StateReader.depart_into`)."""
+    inserted with (:meth:`StateReader.depart_info`)."""
 
     type_ids: list
     route_keys: list
@@ -497,7 +456,7 @@ def _getters(conn: Connection, domain: str, methods) -> tuple:
     return tuple(getattr(api, m) for m in methods)
 
 
-DIRECT = ("auto", "objects", "direct", "swig")
+DIRECT = ("auto", "direct", "swig")
 #: The float getters of libsumo.vehicle that the bulk reads call (their C++ names).
 BULK_GETTERS = ("getSpeed", "getAcceleration", "getLanePosition", "getAngle", "getSlope")
 
@@ -506,11 +465,9 @@ def direct(conn: Connection):
     """``roadload.sim._sumo_direct`` bound to ``conn``'s libsumo (module notes: bulk reads
     of :data:`BULK_GETTERS`, SUMO's step without the GIL), or None: traci, the module not
     built, or libsumo without the functions (an INFO line says why). Bound once a
-    connection; ``conn._objects`` says whether the speeds are read from SUMO's vehicle
-    objects (module notes). ``ROADLOAD_LIBSUMO`` chooses: ``auto`` (default: the best
-    available), ``objects`` (the module with the vehicle objects), ``direct`` (the
-    module's public-API functions only), ``swig`` (libsumo's Python functions only);
-    ``objects`` and ``direct`` give a :class:`UserError` where they are not available."""
+    connection. ``ROADLOAD_LIBSUMO`` chooses: ``auto`` (default: the module where it
+    binds, else SWIG's functions), ``direct`` (the module, else a :class:`UserError`),
+    ``swig`` (libsumo's Python functions only)."""
     if conn._direct is not False:
         return conn._direct
     choice = os.environ.get("ROADLOAD_LIBSUMO", "auto").strip().lower() or "auto"
@@ -518,9 +475,8 @@ def direct(conn: Connection):
         raise UserError(f"environment variable ROADLOAD_LIBSUMO={choice!r}: expected "
                         f"{', '.join(DIRECT)}")
     mod = None
-    objects = False
     if conn.backend != "libsumo":
-        if choice in ("objects", "direct"):
+        if choice == "direct":
             raise UserError(f"ROADLOAD_LIBSUMO={choice}: needs the libsumo backend")
     elif choice != "swig":
         try:
@@ -529,23 +485,15 @@ def direct(conn: Connection):
             raw = getattr(conn.api, "_libsumo", None)
             if raw is None or not getattr(raw, "__file__", None):
                 raise ImportError("libsumo has no extension module file")
-            why_not = mod.bind(raw.__file__, conn.api.TraCIException,
-                               conn.api.FatalTraCIError, list(BULK_GETTERS))
+            mod.bind(raw.__file__, conn.api.TraCIException, conn.api.FatalTraCIError,
+                     list(BULK_GETTERS))
         except (ImportError, OSError) as exc:
-            if choice in ("objects", "direct"):
+            if choice == "direct":
                 raise UserError(f"ROADLOAD_LIBSUMO={choice}: libsumo's C++ functions are not "
                                 f"available ({exc})") from None
             log.info("libsumo through its Python functions only (%s)", exc)
             mod = None
-        else:
-            objects = why_not is None and choice != "direct"
-            if why_not is not None:
-                if choice == "objects":
-                    raise UserError(f"ROADLOAD_LIBSUMO=objects: SUMO's vehicle objects are "
-                                    f"not available ({why_not})")
-                log.info("speeds through libsumo's C++ functions (%s)", why_not)
     conn._direct = mod
-    conn._objects = objects
     return mod
 
 
@@ -569,9 +517,6 @@ def _bulk_getters(conn: Connection) -> tuple:
         return get
 
     return tuple(bulk(k) for k in range(len(BULK_GETTERS)))
-
-
-_READER_TOKENS = count(1)
 
 
 class StateReader:
@@ -606,14 +551,6 @@ class StateReader:
             "getDepartedIDList", "getArrivedIDList", "getStartingTeleportIDList",
             "getEndingTeleportIDList"))
         self._info = _getters(conn, "vehicle", ("getTypeID", "getRouteID", "getRoute"))
-        # the speeds through SUMO's vehicle objects (read with handles; getters mode only:
-        # subscribed vehicles are read from their results), else None
-        self._read_speeds = (direct(conn).read_speeds
-                             if getattr(conn, "_objects", False) and self.mode == "getters"
-                             else None)
-        self._epoch = 0  # read_speeds: the handles are valid in this epoch
-        self._speeds = np.empty(0)  # read_advance's buffer
-        self._token = next(_READER_TOKENS)
 
     def events(self) -> StepEvents:
         mod = direct(self.conn)
@@ -638,19 +575,18 @@ class StateReader:
                 v.subscribe(i, self._vars)
         return DepartInfo(types, keys, self.speeds(ids))
 
-    def depart_into(self, ids, handles, codes, pos, speeds, row: int) -> tuple[list, list]:
+    def depart_into(self, ids, codes, pos, speeds, row: int) -> tuple[list, list]:
         """The type ids and route keys (:func:`route_key`) of the departed ``ids``, and
-        their handles, lane codes, lane positions [m] and speeds [m/s] written at rows
-        ``row``, ``row + 1``, ... of the arrays given (the listener's compute set, which
-        reserved them): one call of the module where the reader reads SUMO's vehicle
-        objects, else :meth:`depart_info` and :meth:`lane_codes_at` (handles 0)."""
-        if self._read_speeds is not None:
-            return direct(self.conn).depart_info(ids, handles, codes, pos, speeds,
-                                                 self._epoch, self._token, row)
+        their lane codes, lane positions [m] and speeds [m/s] written at rows ``row``,
+        ``row + 1``, ... of the arrays given (the listener's compute set, which reserved
+        them): one call of :func:`direct`'s module, else :meth:`depart_info` and
+        :meth:`lane_codes_at`."""
+        mod = direct(self.conn)
+        if mod is not None and self.mode == "getters":
+            return mod.depart_info(ids, codes, pos, speeds, row)
         info = self.depart_info(ids)
         rows = slice(row, row + len(ids))
         speeds[rows] = info.speeds
-        handles[rows] = 0
         codes[rows], pos[rows] = self.lane_codes_at(ids)
         return info.type_ids, info.route_keys
 
@@ -658,10 +594,8 @@ class StateReader:
         """Current speed of ``ids``. [m/s]"""
         return self._bulk[0](ids)
 
-    def positions(self, ids, handles=None, rows=None) -> np.ndarray:
-        """Lane position of ``ids``. [m] ``handles``, ``rows``: see :meth:`lane_codes_at`."""
-        if handles is not None and self._read_speeds is not None:
-            return self.lane_codes_at(ids, handles, rows)[1]
+    def positions(self, ids, rows=None) -> np.ndarray:
+        """Lane position of ``ids`` (of ``ids[rows]`` with ``rows``, an int64 array). [m]"""
         if rows is not None:
             ids = [ids[i] for i in rows.tolist()]
         return self._bulk[2](ids)
@@ -677,88 +611,38 @@ class StateReader:
                 names[code] = name
             mod.bind_lanes(names)
 
-    def lane_codes_at(self, ids, handles=None, rows=None) -> tuple[np.ndarray, np.ndarray]:
+    def lane_codes_at(self, ids, rows=None) -> tuple[np.ndarray, np.ndarray]:
         """The lane code (:meth:`bind_lanes`; −1: a lane not among them) and lane position
-        of ``ids``: (int64 array, float array [m]); no lane id strings. ``handles``: an
-        int64 array of ``len(ids)``, these vehicles' handles of :meth:`read` (0 for
-        vehicles not read yet), read through, and completed, where the reader reads
-        SUMO's vehicle objects (the caller may keep them for :meth:`read`). ``rows``
-        (int64 array): read only ``ids[rows]`` (``handles`` are then those of all of
-        ``ids``: the handles :meth:`read` keeps, no gather)."""
+        of ``ids``: (int64 array, float array [m]); no lane id strings. ``rows`` (int64
+        array): read only ``ids[rows]`` (gathered in C++ where :func:`direct` binds)."""
         mod = direct(self.conn)
-        if mod is not None and handles is not None and self._read_speeds is not None:
+        if mod is not None:
             n = len(ids) if rows is None else len(rows)
             codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
             if rows is None:
-                mod.read_lanes_at(ids, handles, codes, pos, self._epoch, self._token)
+                mod.read_lanes(ids, codes, pos)
             else:
-                mod.read_lanes_at(ids, handles, codes, pos, self._epoch, self._token, rows)
+                mod.read_lanes(ids, codes, pos, rows)
             return codes, pos
         if rows is not None:
             ids = [ids[i] for i in rows.tolist()]
-        n = len(ids)
-        if mod is not None:
-            codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
-            mod.read_lanes(ids, codes, pos)
-            return codes, pos
         lane_ids, pos = self.places(ids)
-        return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, n), pos
+        return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, len(ids)), pos
 
     def places(self, ids) -> tuple[list, np.ndarray]:
         """Lane id and lane position of ``ids`` (direct getters, with either backend). [m]"""
         return list(map(self._lane_id, ids)), self.positions(ids)
 
-    @property
-    def advances(self) -> bool:
-        """Whether :meth:`read_advance` is available (the vehicle objects are read)."""
-        return self._read_speeds is not None
-
-    def read_advance(self, ids, handles, pos, code, end, dt_s: float, first: int,
-                     rules: "LaneRules") -> tuple[VehicleState, Advance]:
-        """:meth:`read` of the speeds (with the acceleration, heading and slope asked for
-        at construction; no lanes, no positions) and, in the same pass over SUMO's vehicle
-        objects, the lane tracking of the listener's ``lane_reads="on-change"``
-        (``_sumo_direct.read_advance``: the rules of
-        :func:`roadload.physics.kernel.advance_positions`, :func:`~roadload.physics.kernel.strays`
-        and :func:`~roadload.physics.kernel.check_rereads`, with the lanes they need read
-        at once). ``handles`` as for :meth:`read`; ``pos`` [m], ``code`` and ``end`` [m]
-        (the position from which a vehicle's lane is read again) per vehicle (at least
-        ``len(ids)`` entries, the first of them read), updated in place; ``first``: the
-        first row of the rotating check. Only where :attr:`advances`.
-        The state's speeds are the reader's buffer (its first ``len(ids)`` entries; no
-        view made right after SUMO's step), valid until the next call.
-        """
-        n = len(ids)
-        if self._speeds.size < n:
-            self._speeds = np.empty(2 * n)
-        speed = self._speeds
-        self._epoch, moved, checks, rereads, ok = direct(self.conn).read_advance(
-            ids, handles, speed, pos, code, end, self._epoch, self._token, dt_s, first,
-            rules.every, rules.margin_m, rules.tol_m, rules.successor, rules.length_m,
-            rules.end_by_code_m, rules.code_edge)
-        gs, ga, gp, gang, gsl = self._bulk
-        state = VehicleState(speed, ga(ids) if self.accel else None, None, None,
-                             gang(ids) if self.angle else None,
-                             gsl(ids) if self.slope else None)
-        return state, Advance(moved, checks, rereads, ok)
-
-    def read(self, ids, pos: bool = True, lanes: bool = True, handles=None) -> VehicleState:
+    def read(self, ids, pos: bool = True, lanes: bool = True) -> VehicleState:
         """Speed, acceleration, lane and lane position (and angle, slope) of ``ids``.
 
         ``pos=False`` skips the lane position (``pos_m`` is then None), ``lanes=False``
-        the lane (``lane_ids`` is then None; with getters only). ``handles``: an int64
-        array of ``len(ids)`` that the reader owns (0 for a new vehicle; moved with its
-        vehicle, between calls of this reader only), where it keeps each vehicle's SUMO
-        object to read the speed from without a lookup by id (module notes).
+        the lane (``lane_ids`` is then None; with getters only).
         """
         n = len(ids)
         if self.mode == "getters":
             gs, ga, gp, gang, gsl = self._bulk
-            if handles is not None and self._read_speeds is not None:
-                speed = np.empty(n)
-                self._epoch = self._read_speeds(ids, handles, speed, self._epoch, self._token)
-            else:
-                speed = gs(ids)
+            speed = gs(ids)
             accel = ga(ids) if self.accel else None
             lanes = list(map(self._lane_id, ids)) if lanes else None
             pos = gp(ids) if pos else None

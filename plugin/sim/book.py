@@ -132,8 +132,17 @@ class EnergyBook:
         self.wind_from_deg = float(wind_from_deg)
         self.grade_source = grade_source
         self.dt_s = float(dt_s)
+        # what the book's inputs are, decided here once (the listener, the FCD replay and
+        # both steps ask these):
+        #: the grade is SUMO's slope of each vehicle (``grade_source="sumo"``) ...
+        self.sumo_slope = grade_source == "sumo"
+        #: ... the wind needs each vehicle's heading ...
+        self.windy = self.wind_speed_mps > 0
+        #: ... SUMO's integration rule (``settings.rule``) ...
+        self.sumo_rule = settings.rule == "sumo"
         if exact_climb is None:
-            exact_climb = settings.rule == "midpoint" and grade_source == "lanes"
+            exact_climb = settings.rule == "midpoint" and not self.sumo_slope
+        #: ... the grade energy as m·g·Δz
         self.exact_climb = bool(exact_climb)
         self._vtype_params = vtype_params
         self._code_of = lanes.code_of
@@ -148,6 +157,17 @@ class EnergyBook:
                 raise ValueError("rolling_factor needs one entry per edge of the lane index")
             if np.any(f != 1.0):
                 self._roll_factor = f
+        #: the compiled step's settings (:data:`roadload.physics.tables.STEP_COLUMNS`); the
+        #: flags of one step's inputs are set by :meth:`_step_settings`
+        self._settings = tables.step_settings(
+            dt_s=self.dt_s, g_mps2=settings.g_mps2,
+            half_rho_kgpm3=0.5 * settings.air_density_kgpm3,
+            rolling_cos_grade=settings.rolling_cos_grade, sumo_rule=self.sumo_rule,
+            aux_before_efficiency=settings.aux_before_efficiency,
+            roll_factor=self._roll_factor is not None, exact_climb=self.exact_climb,
+            sumo_slope=self.sumo_slope, accel_from_speed=True, flat=False, head_wind=False,
+            cross_wind=False)
+        self._flags = (True, False, False, False)  # (accel from speed, flat, head, cross)
         self.table = SlotTable(capacity)
         self._pending_z: list[tuple] = []  # (slots, lane codes, positions) of seen_at
         #: each slot's vType (an index into the types' parameter arrays)
@@ -169,7 +189,10 @@ class EnergyBook:
         self.depletions: list[dict] = []
         self.steps = 0
         self.time_s = 0.0
-        self._kernels = None  # roadload.physics.aot.load(), by the first account_compiled
+        self._kernels = None  # roadload.sim.loops.load(), by the first account_compiled
+        self._scratch_arrays = (np.zeros(0), np.zeros(0, dtype=np.int64))  # _scratch's
+        self._no_float = np.zeros(0)  # (an input the loops do not read)
+        self._no_bool = np.zeros(0, dtype=bool)
 
     # ------------------------------------------------------------ vTypes
     def _type_index(self, type_id: str) -> int | None:
@@ -441,7 +464,7 @@ class EnergyBook:
 
     def _grade(self, road, slope_deg):
         """(θ, sin θ, cos θ): the lane index's, or SUMO's slope with grade source sumo."""
-        if self.grade_source == "sumo":
+        if self.sumo_slope:
             grade = np.deg2rad(slope_deg)
             return grade, np.sin(grade), np.cos(grade)
         return road.grade_rad, road.sin_grade, road.cos_grade
@@ -456,7 +479,7 @@ class EnergyBook:
 
     def _wind(self, angle_deg):
         """(head wind, cross wind) along and across each vehicle. [m/s]"""
-        if self.wind_speed_mps > 0:
+        if self.windy:
             return wind_components(self.wind_speed_mps, self.wind_from_deg, angle_deg)
         return 0.0, 0.0
 
@@ -515,23 +538,34 @@ class EnergyBook:
         return cols, drive
 
     def _static_kernel_args(self) -> tuple:
-        """The arguments of :func:`roadload.physics.kernel.step_account` that change only when a
-        table grows or a new vType arrives (built again then)."""
+        """The arguments of :func:`roadload.physics.kernel.step_account` after its settings
+        that change only when a table grows or a new vType arrives (built again then)."""
         t, e = self.table, self.edges
         cached = self._static_args
         if cached is not None and cached[0] is t.floats and cached[1] is self._type_arrays:
             return cached[2]
-        st = self.settings
         tp, drive = self._types_for_kernel()
-        maps = self._maps
-        args = (st.g_mps2, 0.5 * st.air_density_kgpm3, bool(st.rolling_cos_grade),
-                st.rule == "sumo", bool(st.aux_before_efficiency),
-                self._roll_factor is not None, tp, drive,
-                *(np.ascontiguousarray(a) for a in maps), self._lane_rows, self._piece_rows,
-                t.floats, t.ints, t.depleted,
-                e.floats, e.traversals)
+        args = (tp, drive, *(np.ascontiguousarray(a) for a in self._maps), self._lane_rows,
+                self._piece_rows, t.floats, t.ints, t.depleted, e.floats, e.traversals)
         self._static_args = (t.floats, self._type_arrays, args)
         return args
+
+    def _step_settings(self, accel_from_speed: bool, flat: bool, head: bool,
+                       cross: bool) -> np.ndarray:
+        """The settings array of :func:`roadload.physics.kernel.step_account` with the
+        flags of this step's inputs: the acceleration from the speeds, a flat road (no
+        lookup, no exact climb), a head and a cross wind given (written only when they
+        change)."""
+        flags = (accel_from_speed, flat, head, cross)
+        if flags != self._flags:
+            st = self._settings
+            st[tables.S_ACCEL_FROM_SPEED] = accel_from_speed
+            st[tables.S_FLAT] = flat
+            st[tables.S_EXACT_CLIMB] = self.exact_climb and not flat
+            st[tables.S_HEAD] = head
+            st[tables.S_CROSS] = cross
+            self._flags = flags
+        return self._settings
 
     def account_compiled(self, time_s: float, slots, vtype, speed_mps, accel_mps2,
                          lane_code, pos_m, *, last_speed=None, angle_deg=None,
@@ -573,10 +607,11 @@ class EnergyBook:
             accel_from_speed = accel_mps2 is None
             none = self._no_float
             n_hits = k.step_account(
-                self.dt_s, time_s, n, speed, speed if accel_from_speed else accel_mps2,
-                speed if last_speed is None else last_speed, accel_from_speed, lane_code,
-                pos_m, slots, vtype, False, self.exact_climb, False, none, none, False, none,
-                False, none, *self._static_kernel_args(), climb, hits)
+                n, time_s, speed, speed if accel_from_speed else accel_mps2,
+                speed if last_speed is None else last_speed, lane_code, pos_m, slots, vtype,
+                none, none, none, none,
+                self._step_settings(accel_from_speed, False, False, False),
+                *self._static_kernel_args(), climb, hits)
             if n_hits:
                 self._record_depletions(hits[:n_hits].tolist(), time_s)
             return
@@ -597,22 +632,22 @@ class EnergyBook:
             accel_all = (speed - last[:n]) / self.dt_s if accel_from_speed else accel_mps2
         none = self._no_float
         sin_in = cos_in = none
-        if self.grade_source == "sumo":
+        if self.sumo_slope:
             grade = np.deg2rad(slope_deg)
             sin_in, cos_in = np.sin(grade), np.cos(grade)
         have_head = have_cross = False
         head = cross = none
-        if self.wind_speed_mps > 0:
+        if self.windy:
             head, cross = self._wind(angle_deg)
             have_head, have_cross = bool(np.any(head)), bool(np.any(cross))
             head = np.ascontiguousarray(head, dtype=float) if have_head else none
             cross = np.ascontiguousarray(cross, dtype=float) if have_cross else none
         climb, hits = self._scratch(n)
         n_hits = k.step_account(
-            self.dt_s, time_s, n, speed, speed if accel_from_speed else accel_mps2,
-            speed if last is None else last, accel_from_speed, lane_code, pos_m, slots, vtype,
-            flat, exact, self.grade_source == "sumo", sin_in, cos_in, have_head, head,
-            have_cross, cross, *self._static_kernel_args(), climb, hits)
+            n, time_s, speed, speed if accel_from_speed else accel_mps2,
+            speed if last is None else last, lane_code, pos_m, slots, vtype, sin_in, cos_in,
+            head, cross, self._step_settings(accel_from_speed, flat, have_head, have_cross),
+            *self._static_kernel_args(), climb, hits)
         if n_hits:
             self._record_depletions(hits[:n_hits].tolist(), time_s)
         if tracing:
@@ -663,25 +698,22 @@ class EnergyBook:
         return True
 
     def _load_kernels(self) -> None:
-        """The compiled loops (:func:`roadload.physics.aot.load`: built ahead of time at
+        """The compiled loops (:func:`roadload.sim.loops.load`: built ahead of time at
         installation, else numba's, imported here on the first compiled step) and the
         arrays they read. ImportError when neither is available."""
         if self._kernels is not None:
             return
-        from roadload.physics import aot
+        from roadload.sim import loops
 
-        self._kernels = aot.load()
+        self._kernels = loops.load()
         self._lane_rows = tables.lane_rows(self.lanes, self.edge_codes.lane_edge,
                                            self.edge_codes.internal, self._roll_factor)
         self._piece_rows = tables.piece_rows(self.lanes)
         self._type_table = (None, None, None)  # (VehicleArrays, columns, drive codes)
         self._static_args = None
-        self._no_float = np.zeros(0)
-        self._no_bool = np.zeros(0, dtype=bool)
         #: a step of account_compiled without SUMO's slope and without wind (no inputs of
         #: either for the loop)
-        self._plain_step = self.grade_source == "lanes" and not self.wind_speed_mps > 0
-        self._scratch_arrays = (np.zeros(0), np.zeros(0, dtype=np.int64))
+        self._plain_step = not self.sumo_slope and not self.windy
 
     # ------------------------------------------------------------ results
     def finish(self) -> None:

@@ -438,8 +438,8 @@ def row_flags(data, dt_s: float, code: np.ndarray | None = None, kernels=None):
     ``data``: :class:`FcdColumns`, or a frame in the standard columns (:func:`read_fcd`;
     rows in any order). ``code``: the rows' vehicle codes when known (by default
     ``data.vehicle_code``). ``kernels``: the compiled loops
-    (:func:`roadload.physics.aot.load`), for rows in time order (what :func:`read_fcd`
-    returns): one pass of :func:`roadload.physics.kernel.fcd_row_flags` instead of the
+    (:func:`roadload.sim.loops.load`), for rows in time order (what :func:`read_fcd`
+    returns): one pass of :func:`roadload.sim.loops.fcd_row_flags` instead of the
     array operations on the rows sorted by vehicle, with the same flags.
 
     Returns
@@ -520,10 +520,6 @@ def replay(data, lanes, vtype_params, *, dt_s: float | None = None,
         (:meth:`~roadload.sim.book.EnergyBook.account`); the two give the same reports.
     """
     cols = data if isinstance(data, FcdColumns) else FcdColumns.from_frame(data)
-    if grade_source == "sumo" and cols.slope_deg is None:
-        raise UserError("--grade-source sumo needs the FCD's 'slope' attribute")
-    if wind_speed_mps > 0 and cols.angle_deg is None:
-        raise UserError("wind needs the FCD's 'angle' attribute (the vehicle heading)")
     if cols.x_m is None:
         log.warning("the FCD has no x/y: teleport jumps within one step cannot be detected")
     times = cols.time_s
@@ -535,6 +531,10 @@ def replay(data, lanes, vtype_params, *, dt_s: float | None = None,
                       wind_speed_mps=wind_speed_mps, wind_from_deg=wind_from_deg,
                       grade_source=grade_source, rolling_factor=rolling_factor, trace=trace,
                       exact_climb=exact_climb)
+    if book.sumo_slope and cols.slope_deg is None:
+        raise UserError("--grade-source sumo needs the FCD's 'slope' attribute")
+    if book.windy and cols.angle_deg is None:
+        raise UserError("wind needs the FCD's 'angle' attribute (the vehicle heading)")
     if n == 0:
         return FcdResult(book, "complete", 0.0, dt, 0, 0)
     compiled = compiled and book.load_compiled()

@@ -14,19 +14,17 @@ Per step, for all vehicles at once:
    when asked for, SUMO's acceleration with ``accel_source="sumo"``; by default the
    acceleration is the change of speed over the step, which is what SUMO reports); the
    lanes and lane positions are tracked and read only where they may have changed
-   (``lane_reads``); with the compiled step and SUMO's vehicle objects the speeds and
-   the tracking are one pass of the adapter's module
-   (:meth:`roadload.sim.adapter.StateReader.read_advance`, :attr:`RoadLoadListener.reads_advance`);
+   (``lane_reads``), by the rules of :mod:`roadload.sim.loops`;
 3. the step's physics and accounting for all vehicles, by the stepper chosen at
    construction: :class:`CompiledStepper` (default), one compiled pass over the
    vehicles (:func:`roadload.physics.kernel.step_account`, compiled ahead of time at
-   installation or by numba at run time, :mod:`roadload.physics.aot`): the lane-index
+   installation or by numba at run time, :func:`roadload.sim.loops.load`): the lane-index
    lookup for grade and vertical curvature, the functions of :mod:`roadload.physics.core` (road
    load, wheel loads, traction, power) and the accounting of
    :mod:`roadload.physics.accounting` (per vehicle, per edge, state of charge); or
    :class:`NumpyStepper` (``fused=False``, or no compiled loops), the same functions on
-   arrays (:meth:`roadload.sim.book.EnergyBook.account`, the FCD path's code). The
-   tests hold the two equal.
+   arrays (:meth:`roadload.sim.book.EnergyBook.account`, the FCD path's code) and the
+   loops of :mod:`roadload.sim.loops` uncompiled. The tests hold the two equal.
 
 Which steps count (the same rules as SUMO's battery device, MODEL-NOTES "SUMO facts"):
 
@@ -46,6 +44,7 @@ from typing import Callable
 import numpy as np
 
 from roadload.errors import UserError
+from roadload.sim import loops
 from roadload.sim.book import EnergyBook, log_depletion
 
 log = logging.getLogger(__name__)
@@ -71,10 +70,8 @@ class _ComputeSet:
     """The vehicles computed every step, packed densely (order changes by swap-remove).
 
     Holds each vehicle's slot in the accounting tables, its vType index, its last
-    speed, its trace flag, (``lane_reads="on-change"``) its lane code, advanced lane
-    position and re-read position, and the handle by which the adapter's reader finds
-    its SUMO vehicle (:meth:`roadload.sim.adapter.StateReader.read`), so that a step needs
-    no gather: the arrays are
+    speed, its trace flag and (``lane_reads="on-change"``) its lane code, advanced lane
+    position and re-read position, so that a step needs no gather: the arrays are
     contiguous views ``[:n]``. A departure appends; arrivals move vehicles from the end
     into the holes, all columns at once. (The accounting slots stay stable.)
     """
@@ -83,8 +80,7 @@ class _ComputeSet:
                ("traced", bool),
                ("lane_code", np.int64),  # lanes="on-change": the lane code kept between reads
                ("lane_pos", float),      # ... and the lane position, advanced by v·Δt
-               ("lane_end", float),      # ... the position from which the lane is read again
-               ("handle", np.int64))     # the reader's handle of the vehicle (0: none yet)
+               ("lane_end", float))      # ... the position from which the lane is read again
 
     def __init__(self, capacity: int = 256):
         self.n = 0
@@ -93,7 +89,7 @@ class _ComputeSet:
         self.capacity = 0
         self.cols: dict[str, np.ndarray] = {}
         self.moved = 0  # vehicles moved into holes since the last sort()
-        self.kernels = None  # roadload.physics.aot.load(), with the compiled loops
+        self.kernels = None  # roadload.sim.loops.load(), with the compiled loops
         self._grow(max(int(capacity), 1))
 
     def _grow(self, cap: int) -> None:
@@ -107,7 +103,7 @@ class _ComputeSet:
         self._arrays = list(self.cols.values())
 
     def add(self, ids, slots, vtype, speed, traced, lane_code=-1, lane_pos=np.nan,
-            lane_end=-np.inf, handles=None) -> None:
+            lane_end=-np.inf) -> None:
         k = len(ids)
         if not k:
             return
@@ -120,7 +116,7 @@ class _ComputeSet:
         c["lane_code"][sl] = lane_code
         c["lane_pos"][sl] = lane_pos
         c["lane_end"][sl] = lane_end
-        self.extend(ids, 0 if handles is None else handles)
+        self.extend(ids)
 
     def reserve(self, k: int) -> int:
         """Room for ``k`` more vehicles; returns the row of the first (their columns are
@@ -129,16 +125,13 @@ class _ComputeSet:
             self._grow(self.capacity * 2)
         return self.n
 
-    def extend(self, ids, handles=None) -> None:
-        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ...; their
-        reader's ``handles`` are written (0: none yet) unless None (written already)."""
+    def extend(self, ids) -> None:
+        """Append ``ids`` whose columns are filled at rows ``n``, ``n + 1``, ..."""
         n = self.n
         for j, vid in enumerate(ids):
             self.pos[vid] = n + j
         self.ids.extend(ids)
         self.n = n + len(ids)
-        if handles is not None:  # (0 too: the row may have held a gone vehicle's)
-            self.cols["handle"][n:self.n] = handles
 
     def remove(self, ids) -> None:
         gone = [i for i in map(self.pos.pop, ids, repeat(None)) if i is not None]
@@ -195,7 +188,8 @@ class _ComputeSet:
 class NumpyStepper:
     """The listener's per-step work with NumPy array operations: the book's
     :meth:`~roadload.sim.book.EnergyBook.account`, the lane-position rules of
-    ``lane_reads="on-change"`` written with arrays, departures through
+    ``lane_reads="on-change"`` (the loops of :mod:`roadload.sim.loops`, uncompiled:
+    :data:`roadload.sim.loops.PLAIN`), departures through
     :meth:`~roadload.sim.book.EnergyBook.depart` and the listener's join. Used where
     the compiled loops are not available (or with ``fused=False``); it gives the same
     results as :class:`CompiledStepper`, more slowly."""
@@ -204,6 +198,7 @@ class NumpyStepper:
 
     def __init__(self, lis: "RoadLoadListener"):
         self.lis = lis
+        self.loops = loops.PLAIN  # the lane tracking's loops (compiled: CompiledStepper)
 
     def seen_at(self, slots, lane_code, pos_m) -> None:
         """:meth:`roadload.sim.book.EnergyBook.seen_at` (batched into the next step's lookup)."""
@@ -234,59 +229,51 @@ class NumpyStepper:
                     flat_road=not lis._need_pos)
 
     def advance(self, pos, speed, code, end, first, traced):
-        """The rules of :func:`roadload.physics.kernel.advance_positions` in NumPy.
+        """:func:`roadload.sim.loops.advance_positions` on the compute set's columns.
         Returns (vehicles whose lane is read again, vehicles whose position is checked)."""
         lis = self.lis
-        pos += speed * lis.dt_s  # SUMO's Euler update, bit for bit
-        check = pos >= end
-        if check.any():
-            c = np.where(code >= 0, code, 0)
-            nxt = np.where(code >= 0, lis._next_lane[c], -1)
-            q = pos - lis._lane_length[c]
-            moved = check & (nxt >= 0) & (pos > lis._lane_length[c])
-            moved &= q < lis._lane_end[np.maximum(nxt, 0)]
-            code[moved] = nxt[moved]
-            pos[moved] = q[moved]
-            lis.lane_predictions += int(moved.sum())
-            end[moved] = lis._lane_end[nxt[moved]]
-            check &= ~moved
-        if traced is not None:
-            check |= traced
-        rotating = np.zeros(len(pos), dtype=bool)
-        rotating[first::LANE_CHECK_EVERY] = True
-        return np.flatnonzero(check), np.flatnonzero(rotating & ~check)
+        n = len(pos)
+        out = np.empty(n, dtype=np.int64)
+        out_check = lis._scratch(n)[1]  # (consumed before the step's accounting uses it)
+        k, k_check, n_moved = self.loops.advance_positions(
+            pos, speed, lis.dt_s, code, end, lis._next_lane, lis._lane_length,
+            lis._lane_end, first, LANE_CHECK_EVERY,
+            traced if traced is not None else lis._no_bool, traced is not None, out,
+            out_check)
+        lis.lane_predictions += n_moved
+        return out[:k], out_check[:k_check]
 
     def strays(self, checked, at, pos):
-        """Of the vehicles ``checked``, those read at ``at`` off their advanced ``pos``."""
-        return checked[np.abs(at - pos[checked]) > LANE_POS_TOLERANCE_M]
+        """Of the vehicles ``checked``, those read at ``at`` off their advanced ``pos``
+        (:func:`roadload.sim.loops.strays`)."""
+        off = np.empty(checked.size, dtype=np.int64)
+        return off[:self.loops.strays(checked, at, pos, LANE_POS_TOLERANCE_M, off)]
 
     def store_rereads(self, idx, code, pos, end, read_code, read_pos) -> bool:
         """Store the lanes and positions re-read for the vehicles ``idx`` if they moved
-        as SUMO's update allows (else store nothing and return False)."""
+        as SUMO's update allows, else store nothing and return False
+        (:func:`roadload.sim.loops.check_rereads`)."""
         lis = self.lis
-        if not lis._moves_as_predicted(code[idx], pos[idx], read_code, read_pos):
-            return False
-        code[idx] = read_code
-        pos[idx] = read_pos
-        end[idx] = lis._lane_end[read_code]
-        return True
+        return self.loops.check_rereads(idx, code, pos, end, read_code, read_pos,
+                                        lis._code_edge, lis._lane_end, LANE_END_MARGIN_M,
+                                        LANE_POS_TOLERANCE_M)
 
 
 class CompiledStepper(NumpyStepper):
-    """The listener's per-step work in the compiled loops of :mod:`roadload.physics.kernel`
-    (the default): the book's :meth:`~roadload.sim.book.EnergyBook.account_compiled`,
-    :func:`~roadload.physics.kernel.advance_positions`, :func:`~roadload.physics.kernel.strays`,
-    :func:`~roadload.physics.kernel.check_rereads` (or, with SUMO's vehicle objects, the
-    reader's one pass, :meth:`roadload.sim.adapter.StateReader.read_advance`) and the
-    departures in one pass (:func:`~roadload.physics.kernel.open_join`). Raises
-    ImportError where neither the ahead-of-time module nor numba is available."""
+    """The listener's per-step work in the compiled loops (the default,
+    :func:`roadload.sim.loops.load`): the book's
+    :meth:`~roadload.sim.book.EnergyBook.account_compiled`, the lane tracking of
+    :class:`NumpyStepper` compiled (:func:`~roadload.sim.loops.advance_positions`,
+    :func:`~roadload.sim.loops.strays`, :func:`~roadload.sim.loops.check_rereads`) and the
+    departures in one pass (:func:`~roadload.sim.loops.open_join`). Raises ImportError
+    where neither the ahead-of-time module nor numba is available."""
 
     compiled = True
 
     def __init__(self, lis: "RoadLoadListener"):
         super().__init__(lis)
         lis._load_kernels()  # ImportError without the ahead-of-time module and numba
-        self.k = lis._kernels
+        self.k = self.loops = lis._kernels
         lis._cs.kernels = self.k  # the compute set's holes filled in one pass
         self._slot_buf = self._tix_buf = np.zeros(0, np.int64)  # depart_compiled's
 
@@ -308,17 +295,17 @@ class CompiledStepper(NumpyStepper):
 
     def depart_compiled(self, ids, time_s: float) -> None:
         """:meth:`NumpyStepper.depart` with fewer operations right after SUMO's step: the
-        reader writes the departed vehicles' handles, lanes, positions and speeds into
-        the compute set's next rows (:meth:`roadload.sim.adapter.StateReader.depart_into`),
-        one compiled pass (:func:`roadload.physics.kernel.open_join`) opens their slots
+        reader writes the departed vehicles' lanes, positions and speeds into the
+        compute set's next rows (:meth:`roadload.sim.adapter.StateReader.depart_into`),
+        one compiled pass (:func:`roadload.sim.loops.open_join`) opens their slots
         and completes the rows. For vehicles that stay in the network (none inserted and
         gone in one step) whose places are read."""
         lis = self.lis
         cs = lis._cs
         n0 = cs.reserve(len(ids))
         c = cs.cols
-        types, routes = lis.reader.depart_into(ids, c["handle"], c["lane_code"],
-                                               c["lane_pos"], c["last_speed"], n0)
+        types, routes = lis.reader.depart_into(ids, c["lane_code"], c["lane_pos"],
+                                               c["last_speed"], n0)
         admitted = lis._admit(ids, types, routes, time_s)
         if admitted is None:
             return
@@ -327,7 +314,7 @@ class CompiledStepper(NumpyStepper):
         if k < len(ids):  # vehicles of vTypes not computed: their rows closed up
             ids = [ids[j] for j in keep]
             rows = np.add(keep, n0)
-            for name in ("handle", "lane_code", "lane_pos", "last_speed"):
+            for name in ("lane_code", "lane_pos", "last_speed"):
                 c[name][n0:n0 + k] = c[name][rows]
         # the slots and vTypes into reused buffers, element by element (as the arrivals
         # move rows: no new array right after SUMO's step)
@@ -356,29 +343,6 @@ class CompiledStepper(NumpyStepper):
             slope_deg=st.slope_deg, ids=lis._cs.ids, lane_ids=lane_ids, n=lis._cs.n,
             trace_idx=None if traced is None else np.flatnonzero(traced),
             flat_road=not lis._need_pos)
-
-    def advance(self, pos, speed, code, end, first, traced):
-        lis = self.lis
-        n = len(pos)
-        out = np.empty(n, dtype=np.int64)
-        out_check = lis._scratch(n)[1]
-        k, k_check, n_moved = self.k.advance_positions(
-            pos, speed, lis.dt_s, code, end, lis._next_lane, lis._lane_length,
-            lis._lane_end, first, LANE_CHECK_EVERY,
-            traced if traced is not None else lis._no_bool, traced is not None, out,
-            out_check)
-        lis.lane_predictions += n_moved
-        return out[:k], out_check[:k_check]
-
-    def strays(self, checked, at, pos):
-        off = np.empty(checked.size, dtype=np.int64)
-        return off[:self.k.strays(checked, at, pos, LANE_POS_TOLERANCE_M, off)]
-
-    def store_rereads(self, idx, code, pos, end, read_code, read_pos) -> bool:
-        lis = self.lis
-        return self.k.check_rereads(idx, code, pos, end, read_code, read_pos,
-                                    lis._code_edge, lis._lane_end, LANE_END_MARGIN_M,
-                                    LANE_POS_TOLERANCE_M)
 
 
 class RoadLoadListener(EnergyBook):
@@ -421,7 +385,7 @@ class RoadLoadListener(EnergyBook):
         ``"always"``.
     fused : bool
         Do each step's physics and accounting in the compiled loops of
-        :mod:`roadload.physics.kernel` (default, :class:`CompiledStepper`), or with NumPy
+        :func:`roadload.sim.loops.load` (default, :class:`CompiledStepper`), or with NumPy
         array operations (:class:`NumpyStepper`; what :mod:`roadload.sim.fcd` uses; the
         tests hold the two equal). Both give the same reports; the compiled loops take
         a fraction of the time per step. Without the compiled loops (neither the
@@ -436,15 +400,14 @@ class RoadLoadListener(EnergyBook):
     def __init__(self, conn, lanes, vtype_params: Callable, *, hooks=(),
                  accel_source: str = "speed", lane_reads: str = "on-change",
                  fused: bool = True, **kw):
-        from roadload.sim.adapter import LaneRules, StateReader  # the adapter owns every SUMO call
+        from roadload.sim.adapter import StateReader  # the adapter owns every SUMO call
 
         super().__init__(lanes, vtype_params, conn.step_length_s(), **kw)
         if accel_source not in ("speed", "sumo"):
             raise UserError(f"unknown acceleration source '{accel_source}' (speed, sumo)")
         self.conn = conn
         self.accel_source = accel_source
-        self.reader = StateReader(conn, angle=self.wind_speed_mps > 0,
-                                  slope=self.grade_source == "sumo",
+        self.reader = StateReader(conn, angle=self.windy, slope=self.sumo_slope,
                                   accel=accel_source == "sumo")
         self.reader.bind_lanes(self._code_of)
         self.hooks = list(hooks)
@@ -475,9 +438,6 @@ class RoadLoadListener(EnergyBook):
         self._code_edge = np.append(edge, -1)
         self._lane_length = np.ascontiguousarray(length)
         self._next_lane = self._predictable_successors(lanes, edge, length)
-        self._rules = LaneRules(self._next_lane, self._lane_length, self._lane_end,
-                                self._code_edge, LANE_CHECK_EVERY, LANE_END_MARGIN_M,
-                                LANE_POS_TOLERANCE_M)
         self.stepper = NumpyStepper(self)
         if fused:
             try:
@@ -485,10 +445,6 @@ class RoadLoadListener(EnergyBook):
             except ImportError as exc:  # no ahead-of-time module, numba missing or broken
                 log.warning("the compiled step is not available (%s): running the NumPy "
                             "step, which gives the same results more slowly", exc)
-        #: the compiled step reads the speeds and tracks the lanes in one pass over SUMO's
-        #: vehicle objects (:meth:`roadload.sim.adapter.StateReader.read_advance`) where it
-        #: can: with "on-change", no vehicle traced (whose lane ids the trace wants)
-        self.reads_advance = self.stepper.compiled and self.reader.advances
 
     @property
     def fused(self) -> bool:
@@ -540,10 +496,9 @@ class RoadLoadListener(EnergyBook):
         traced = (np.array([v in self.trace_ids for v in ids], dtype=bool) if self.trace_ids
                   else False)
         if self._joins_read_places():
-            handles = np.zeros(len(ids), dtype=np.int64)
-            code, pos = self.reader.lane_codes_at(ids, handles)
+            code, pos = self.reader.lane_codes_at(ids)
             self._cs.add(ids, slots, self.slot_types[slots], speeds, traced, code, pos,
-                         self._lane_end[code], handles)
+                         self._lane_end[code])
             if self._need_pos:  # where the first counted step's climb starts
                 self.seen_at(slots, code, pos)
         else:
@@ -591,24 +546,17 @@ class RoadLoadListener(EnergyBook):
         if cs.moved > max(64, cs.n // 4):  # arrivals have shuffled the read order
             cs.sort()
         on_change = self.lane_reads == "on-change"
-        if on_change and self.reads_advance and not (self.trace_ids and cs.col("traced").any()):
-            st = self._read_state(time_s, self._read_advancing)
-            if st is None:
-                return
-            traced = None  # (the compiled step reads the first n entries of the columns)
-            code, pos_m, lane_ids = cs.cols["lane_code"], cs.cols["lane_pos"], None
+        want_pos = not on_change and (
+            self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
+        st = self._read_state(time_s, lambda: self.reader.read(
+            cs.ids, pos=want_pos, lanes=not on_change))
+        if st is None:
+            return
+        traced = cs.col("traced") if self.trace_ids else None
+        if on_change:
+            code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
         else:
-            want_pos = not on_change and (
-                self._need_pos or (bool(self.trace_ids) and cs.col("traced").any()))
-            st = self._read_state(time_s, lambda: self.reader.read(
-                cs.ids, pos=want_pos, lanes=not on_change, handles=cs.col("handle")))
-            if st is None:
-                return
-            traced = cs.col("traced") if self.trace_ids else None
-            if on_change:
-                code, pos_m, lane_ids = self._advance(st.speed_mps, traced)
-            else:
-                code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
+            code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
         n_dep = len(self.depletions)
         self.stepper.account(time_s, st, code, pos_m, lane_ids, traced)
         if pos_m is None and len(self.depletions) > n_dep:  # the place of a depletion
@@ -637,21 +585,6 @@ class RoadLoadListener(EnergyBook):
                 raise
             self._close(gone, time_s, "removed")
             return read() if cs.n else None
-
-    def _read_advancing(self):
-        """The speeds, and the lanes and positions tracked, in one pass
-        (:meth:`roadload.sim.adapter.StateReader.read_advance`: the rules of
-        :meth:`_advance` without a vehicle traced)."""
-        c = self._cs.cols  # (whole columns: the first len(ids) entries are read)
-        st, done = self.reader.read_advance(
-            self._cs.ids, c["handle"], c["lane_pos"], c["lane_code"], c["lane_end"],
-            self.dt_s, (-self.steps) % LANE_CHECK_EVERY, self._rules)
-        self.lane_predictions += done.moved
-        self.lane_checks += done.checks
-        self.lane_rereads += done.rereads
-        if not done.ok:
-            self._read_lanes_always()
-        return st
 
     def _read_lanes_always(self) -> list:
         """From now on every vehicle's lane and position is read every step (``"always"``):
@@ -716,26 +649,7 @@ class RoadLoadListener(EnergyBook):
         return code, pos, lane_ids
 
     def _read_rows(self, rows, read):
-        """``read(ids, handles, rows)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
+        """``read(ids, rows)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
         or :meth:`~roadload.sim.adapter.StateReader.lane_codes_at`) of the compute set's
-        ``rows``: all the ids and handles are passed (the read fills the handles it finds,
-        and gathers the ids only where it has to)."""
-        cs = self._cs
-        return read(cs.ids, cs.col("handle"), np.ascontiguousarray(rows, dtype=np.int64))
-
-    def _moves_as_predicted(self, code, pos, read_code, read_pos) -> bool:
-        """The re-read lanes and positions are what SUMO's update allows: on the same
-        edge (the same lane or sideways) the advanced position itself; on a new lane
-        the advanced position less at least the length of the old edge's shortest lane
-        (the vehicle crossed its end). Unknown lanes are not checked."""
-        tol = LANE_POS_TOLERANCE_M
-        known = (code >= 0) & (read_code >= 0)
-        same_edge = known & (self._code_edge[code] == self._code_edge[read_code])
-        if (abs(read_pos[same_edge] - pos[same_edge]) > tol).any():
-            return False
-        moved = known & ~same_edge
-        if moved.any():
-            shortest = self._lane_end[code[moved]] + LANE_END_MARGIN_M
-            if (read_pos[moved] > pos[moved] - shortest + tol).any():
-                return False
-        return True
+        ``rows``: all the ids are passed (the reader gathers them only where it has to)."""
+        return read(self._cs.ids, np.ascontiguousarray(rows, dtype=np.int64))

@@ -1,0 +1,1 @@
+"""Build tooling of the package (used by ``setup.py`` at installation, not by runs)."""

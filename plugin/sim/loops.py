@@ -1,0 +1,381 @@
+"""The step listener's bookkeeping loops, and the loader of every compiled loop.
+
+The loops here are plain Python over arrays (no numba import), written so that numba
+compiles them as they are: the lane tracking of ``lane_reads="on-change"``
+(:func:`advance_positions`, :func:`strays`, :func:`check_rereads`), the compute set's
+rows (:func:`move_rows`), the departures (:func:`open_join`) and the FCD replay's row
+flags (:func:`fcd_row_flags`). Each rule is written once, here:
+
+- :class:`roadload.sim.listener.CompiledStepper` runs them compiled (:func:`load`);
+- :class:`roadload.sim.listener.NumpyStepper` (``fused=False``, or no compiled loops
+  at all) runs the very same functions uncompiled (:data:`PLAIN`, as pvlib runs its
+  ``spa`` module without numba), so the two steppers cannot disagree on a rule.
+
+:func:`load` gives these loops together with :func:`roadload.physics.kernel.step_account`
+and :func:`~roadload.physics.kernel.elevations` (the step's physics and accounting):
+
+- the ahead-of-time module ``roadload.sim._kernel_aot`` (built at installation by
+  :mod:`roadload._build.aot` with ``numba.pycc``: no numba and no LLVM in a run), when
+  it was built from the code installed now (:func:`file_digest`, else :func:`code_digest`: a change of a docstring or a comment
+  keeps the module);
+- else numba's just-in-time functions (:func:`load_jit`, an INFO line says why);
+- else ImportError (the listener then runs the NumPy step).
+
+``ROADLOAD_KERNEL`` chooses: ``auto`` (default, the order above), ``aot`` (the
+ahead-of-time module or ImportError), ``jit`` (numba's, even when the module is there;
+the tests hold the two equal to the last bit).
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+import hashlib
+import logging
+import os
+import sys
+import types
+from pathlib import Path
+
+import numpy as np
+
+from roadload.physics.accounting import FLOAT_COLUMNS
+from roadload.physics.tables import road_at
+
+log = logging.getLogger(__name__)
+
+#: The ahead-of-time module (in this package).
+MODULE = "_kernel_aot"
+#: The loops of this module that :func:`load` compiles ...
+FUNCTIONS = ("advance_positions", "strays", "check_rereads", "move_rows", "open_join",
+             "fcd_row_flags")
+#: ... and those of :mod:`roadload.physics.kernel` it gives with them.
+KERNEL_FUNCTIONS = ("step_account", "elevations")
+
+# columns of roadload.physics.accounting.SlotTable's float rows that open_join sets
+_CHARGE, _CAPACITY, _INITIAL, _Z_PREV = (FLOAT_COLUMNS.index(c) for c in (
+    "charge_wh", "capacity_wh", "initial_charge_wh", "z_prev_m"))
+
+
+def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
+                      first_check, every, traced, have_traced, out, out_check):
+    """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
+    crossed into a lane that can only be the next one, and list those whose lane must be
+    read again.
+
+    A vehicle whose position passed the end of its lane (``pos > lane_length[c]``, the
+    test of SUMO's ``MSVehicle::executeMove``) while its lane has a single successor
+    (``successor[c] >= 0``: every junction lane, and a road lane with one connection) is
+    on that successor at ``pos − lane_length[c]`` (SUMO subtracts the same length), unless
+    that is past the successor's end too. The lane and position of the other vehicles
+    within reach of their lane's end (``pos >= lane_end``) and of the traced ones are
+    read again (``out``); of every ``every``-th from ``first_check`` the position is
+    checked (``out_check``). ``code``, ``pos`` and ``lane_end`` are per vehicle;
+    ``successor``, ``lane_length`` and ``end_by_code`` per lane code (``end_by_code``
+    has a last entry for code −1). Returns (entries written to ``out``, to
+    ``out_check``, vehicles moved on). [m], [m/s], [s]"""
+    k = 0
+    k_check = 0
+    n_moved = 0
+    n_lanes = successor.shape[0]
+    for i in range(pos.shape[0]):
+        p = pos[i] + speed[i] * dt
+        pos[i] = p
+        read = have_traced and traced[i]
+        if p >= lane_end[i]:
+            c = code[i]
+            nxt = successor[c] if 0 <= c < n_lanes else -1
+            if nxt >= 0 and p > lane_length[c] and p - lane_length[c] < end_by_code[nxt]:
+                code[i] = nxt
+                pos[i] = p - lane_length[c]
+                lane_end[i] = end_by_code[nxt]
+                n_moved += 1
+            else:
+                read = True
+        if read:
+            out[k] = i
+            k += 1
+        elif i >= first_check and (i - first_check) % every == 0:
+            out_check[k_check] = i
+            k_check += 1
+    return k, k_check, n_moved
+
+
+def strays(idx, read_pos, pos, tol, out):
+    """Of the vehicles ``idx``, those whose read position differs from the advanced one
+    ``pos[idx]`` by more than ``tol`` (into ``out``; returns how many). [m]"""
+    k = 0
+    for j in range(idx.shape[0]):
+        if abs(read_pos[j] - pos[idx[j]]) > tol:
+            out[k] = idx[j]
+            k += 1
+    return k
+
+
+def check_rereads(idx, code, pos, lane_end, read_code, read_pos, code_edge, end_by_code,
+                  margin, tol):
+    """Store the lanes and positions re-read for the vehicles ``idx`` if they are what
+    SUMO's update allows: on the same edge (the same lane or sideways) the advanced
+    position itself, on a new edge the advanced position less at least the old edge's
+    shortest lane (the vehicle crossed its end; unknown lanes are not checked).
+    ``code``, ``pos`` and ``lane_end`` are per vehicle, ``code_edge`` and ``end_by_code``
+    per lane code (their last entry for an unknown lane, code −1). Returns False,
+    storing nothing, if a vehicle moved otherwise. [m]"""
+    last = end_by_code.shape[0] - 1
+    for k in range(idx.shape[0]):
+        i = idx[k]
+        c, rc = code[i], read_code[k]
+        if c < 0 or rc < 0:
+            continue
+        if code_edge[c] == code_edge[rc]:
+            if abs(read_pos[k] - pos[i]) > tol:
+                return False
+        elif read_pos[k] > pos[i] - (end_by_code[c] + margin) + tol:
+            return False
+    for k in range(idx.shape[0]):
+        i = idx[k]
+        rc = read_code[k]
+        code[i] = rc
+        pos[i] = read_pos[k]
+        lane_end[i] = end_by_code[rc] if rc >= 0 else end_by_code[last]
+    return True
+
+
+def move_rows(holes, src, slot, vtype, last_speed, traced, lane_code, lane_pos, lane_end):
+    """``a[holes] = a[src]`` for each column of the listener's compute set (one pass
+    instead of one NumPy call per column)."""
+    for k in range(holes.shape[0]):
+        h, j = holes[k], src[k]
+        slot[h] = slot[j]
+        vtype[h] = vtype[j]
+        last_speed[h] = last_speed[j]
+        traced[h] = traced[j]
+        lane_code[h] = lane_code[j]
+        lane_pos[h] = lane_pos[j]
+        lane_end[h] = lane_end[j]
+
+
+def open_join(n_new, slots, tix, n0,
+              sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type,
+              cs_slot, cs_vtype, cs_traced, cs_code, cs_pos, cs_end, end_by_code,
+              seen, lanes, pieces):
+    """Departed vehicles (the first ``n_new`` entries of ``slots`` and ``tix``), in one
+    pass: each slot's rows made fresh with its vType's
+    battery (:meth:`roadload.physics.accounting.SlotTable.reset`), and its row ``n0 + k``
+    of the listener's compute set, where the reader has written its lane code, lane
+    position and speed, completed (``_ComputeSet.add``: slot, vType, no trace
+    flag, and the position from which its lane is read again, ``end_by_code[code]``)
+    and, with ``seen``, the road's elevation under it kept as the start of its first
+    counted climb (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
+    positions [m]."""
+    for k in range(n_new):
+        s = slots[k]
+        t = tix[k]
+        for c in range(sf.shape[1]):
+            sf[s, c] = fresh_f[c]
+        for c in range(si.shape[1]):
+            si[s, c] = fresh_i[c]
+        active[s] = True
+        depleted[s] = False
+        sf[s, _CAPACITY] = capacity_wh[t]
+        sf[s, _INITIAL] = initial_wh[t]
+        sf[s, _CHARGE] = initial_wh[t]
+        slot_type[s] = t
+        j = n0 + k
+        c = cs_code[j]
+        cs_slot[j] = s
+        cs_vtype[j] = t
+        cs_traced[j] = False
+        cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
+        if seen:
+            sf[s, _Z_PREV] = road_at(c, cs_pos[j], lanes, pieces, -1)[3]
+
+
+def fcd_row_flags(code, t, x, y, v, a, have_xy, dt, slack, n_codes, first, tele):
+    """Per row of time-ordered FCD: the first row of its vehicle, and a teleport (a gap in
+    its rows, or, with ``have_xy``, a jump farther than its speed allows) — what
+    :func:`roadload.sim.fcd.row_flags` computes with arrays, in one pass: each row
+    against its vehicle's previous row (``code``: the vehicles' codes 0 .. ``n_codes``
+    − 1). Times [s], x/y [m], speed [m/s], acceleration [m/s²], ``slack`` [m]."""
+    last = np.full(n_codes, -1, dtype=np.int64)
+    for i in range(code.shape[0]):
+        c = code[i]
+        j = last[c]
+        last[c] = i
+        if j < 0:
+            first[i] = True
+            tele[i] = False
+            continue
+        first[i] = False
+        gap = t[i] - t[j] > 1.5 * dt
+        jump = False
+        if have_xy and not gap:  # (speeds and accelerations are numbers: read_fcd)
+            vmax = max(v[i], v[i] - a[i] * dt)
+            jump = np.hypot(x[i] - x[j], y[i] - y[j]) > vmax * dt * 1.05 + slack
+        tele[i] = gap or jump
+
+
+#: The loops of this module uncompiled (what the NumPy stepper runs).
+PLAIN = types.SimpleNamespace(**{name: globals()[name] for name in FUNCTIONS}, source="python")
+
+
+# ------------------------------------------------------------------ the compiled loops
+
+def compiled_sources() -> list[Path]:
+    """The files the compiled loops are compiled from: every module of
+    :mod:`roadload.physics` (:mod:`~roadload.physics.kernel` and the modules whose
+    functions and constants it compiles) and this one."""
+    here = Path(__file__).resolve()
+    return sorted(here.parent.parent.joinpath("physics").glob("*.py")) + [here]
+
+
+def code_digest(sources) -> int:
+    """A 63-bit digest of the code of Python sources (``(name, text)`` pairs): of their
+    syntax trees without docstrings and other lone strings, so comments, docstrings,
+    blank lines and line numbers do not count; any change to a statement or an
+    expression does."""
+    h = hashlib.blake2b(digest_size=8)
+    for name, text in sources:
+        tree = ast.parse(text)
+        for node in ast.walk(tree):
+            body = getattr(node, "body", None)
+            if isinstance(body, list):
+                kept = [s for s in body if not (isinstance(s, ast.Expr)
+                                                and isinstance(s.value, ast.Constant)
+                                                and isinstance(s.value.value, str))]
+                node.body = kept or [ast.Pass()]
+        h.update(name.encode() + b"\0" + ast.dump(tree).encode() + b"\0")
+    return int.from_bytes(h.digest(), "little") >> 1
+
+
+@functools.lru_cache(maxsize=None)
+def file_digest() -> int:
+    """A 63-bit digest of the bytes of :func:`compiled_sources` installed now, read once a
+    process: what every run compares with the ahead-of-time module's (quick); only where
+    they differ is :func:`code_digest` compared (about 0.15 s)."""
+    h = hashlib.blake2b(digest_size=8)
+    for p in compiled_sources():
+        h.update(p.name.encode() + b"\0" + p.read_bytes() + b"\0")
+    return int.from_bytes(h.digest(), "little") >> 1
+
+
+@functools.lru_cache(maxsize=None)
+def code_digest_now() -> int:
+    """:func:`code_digest` of :func:`compiled_sources` installed now."""
+    return code_digest((p.name, p.read_bytes()) for p in compiled_sources())
+
+
+def _checked(fn, name: str, args):
+    """``fn`` (an ahead-of-time loop) behind a check of its array arguments' dtype, number
+    of dimensions and C order. numba.pycc's wrappers convert arrays without that check (an
+    array of another dtype would be read as the signature's: wrong numbers, or a crash),
+    where numba's dispatcher would compile another version.
+
+    The check costs about 0.3 µs an array, so it runs on the first :data:`CHECK_EVERY`
+    calls of each loop and then on every :data:`CHECK_EVERY`-th: the package's callers
+    build their arrays with fixed dtypes, so a wrong array is a bug of the caller's code
+    path, which then fails with a TypeError within :data:`CHECK_EVERY` calls instead of
+    running on with wrong numbers."""
+    spec = _array_args(args)
+    nd = np.ndarray
+    calls = 0
+
+    def call(*a):
+        nonlocal calls
+        calls += 1
+        if calls <= CHECK_EVERY or calls % CHECK_EVERY == 0:
+            for i, dtype, ndim in spec:
+                x = a[i]
+                if (x.__class__ is not nd or (x.dtype is not dtype and x.dtype != dtype)
+                        or x.ndim != ndim or not x.flags.c_contiguous):
+                    raise TypeError(f"roadload.sim.{MODULE}.{name}: argument {i} must be "
+                                    f"a C-contiguous {ndim}-d {dtype} array, not "
+                                    f"{getattr(x, 'dtype', type(x).__name__)!s} "
+                                    f"{getattr(x, 'shape', '')}")
+        return fn(*a)
+
+    call.__name__ = call.__qualname__ = name
+    call.__doc__ = fn.__doc__
+    return call
+
+
+#: :func:`_checked` checks the first calls of a loop and then one call in this many.
+CHECK_EVERY = 64
+
+_DTYPES = {"float64": "float64", "int64": "int64", "int8": "int8", "boolean": "bool"}
+
+
+def _array_args(args) -> list[tuple[int, object, int]]:
+    """(position, dtype, ndim) of each array argument of a signature's argument list."""
+    out = []
+    for i, a in enumerate(args):
+        if "[" in a:
+            base = a[:a.index("[")]
+            out.append((i, np.dtype(_DTYPES[base]), a.count(",") + 1))
+    return out
+
+
+def load_aot():
+    """The ahead-of-time loops, or ImportError (missing, or built from other code)."""
+    import importlib
+
+    from roadload._build.aot import SIGNATURES
+
+    mod = importlib.import_module(f"roadload.sim.{MODULE}")
+    built_files, built_code = mod.file_digest(), mod.code_digest()
+    if built_files != file_digest():
+        # the sources' bytes changed since the build: their code may not have
+        now = code_digest_now()
+        if built_code != now:
+            raise ImportError(f"roadload.sim.{MODULE} was built from other code (digest "
+                              f"{built_code:x}, now {now:x}): reinstall, or python -m "
+                              "roadload._build.aot, to rebuild it")
+        log.debug("roadload.sim.%s: the sources differ from the build's in docstrings or "
+                  "comments only", MODULE)
+    ns = types.SimpleNamespace(**{name: _checked(getattr(mod, name), name, args)
+                                  for name, (_, args) in SIGNATURES.items()})
+    ns.source = "aot"
+    return ns
+
+
+def load_jit():
+    """numba's just-in-time loops: :mod:`roadload.physics.kernel`'s and this module's
+    compiled by numba (:func:`roadload.physics.kernel.compile_functions`), or ImportError
+    (numba missing or broken)."""
+    from roadload.physics import kernel
+
+    return _jit_loops(kernel)
+
+
+@functools.lru_cache(maxsize=None)
+def _jit_loops(kernel):
+    """:func:`load_jit`'s namespace, compiled once a process."""
+    # open_join calls the compiled lookup (and is compiled in each process: numba's cache
+    # would not see a change of the function it calls in another file)
+    compiled = kernel.compile_functions(sys.modules[__name__], FUNCTIONS,
+                                        road_at=kernel.road_at, uncached=("open_join",))
+    ns = types.SimpleNamespace(**{name: getattr(kernel, name) for name in KERNEL_FUNCTIONS},
+                               **vars(compiled))
+    ns.source = "jit"
+    return ns
+
+
+def load():
+    """The compiled loops: ahead of time, else numba's (``ROADLOAD_KERNEL``, module notes).
+    Raises ImportError when neither is available, :class:`roadload.errors.UserError` for
+    an unknown ``ROADLOAD_KERNEL``."""
+    choice = os.environ.get("ROADLOAD_KERNEL", "auto").strip().lower() or "auto"
+    if choice not in ("auto", "aot", "jit"):
+        from roadload.errors import UserError
+
+        raise UserError(f"environment variable ROADLOAD_KERNEL={choice!r}: expected auto, "
+                        "aot or jit")
+    if choice == "jit":
+        return load_jit()
+    try:
+        return load_aot()
+    except ImportError as exc:
+        if choice == "aot":
+            raise
+        log.info("compiled loops: numba at run time (%s)", exc)
+    return load_jit()
