@@ -6,7 +6,6 @@ Usage::
     python bench/bench_command.py grid [--end 600] [--pairs 5] [--battery] [--paired]
     python bench/bench_command.py fcd CFG.sumocfg [--end S] [--pairs 5]
     python bench/bench_command.py profile CFG.sumocfg [--end S]
-    python bench/bench_command.py ab CFG.sumocfg [--end S] [--ab objects|advance]
     python bench/bench_command.py duel CFG.sumocfg --baseline DIR [--end S] [--pairs 3]
 
 Method
@@ -18,10 +17,13 @@ host the CPU time is the steadier of the two, the wall time what a user waits fo
 
 ``run`` and ``grid`` compare, on the same configuration and the same end:
 
-- ``A``, a bare libsumo loop (``python -c``): ``libsumo.start`` with the configuration,
-  ``--no-step-log true`` and ``--end``, then ``simulationStep`` while
-  ``simulation.getTime() < simulation.getEndTime()`` and vehicles are expected (libsumo
-  does not stop by itself, MODEL-NOTES "SUMO facts"), then ``close``;
+- ``A``, a bare libsumo loop (``python -c``): glibc's malloc thresholds as ``roadload
+  run`` sets them (:func:`roadload.sim.perf.keep_freed_memory`: SUMO's own allocations
+  profit from them too, so without them the ratio B/A would hide part of the plugin's
+  cost), ``libsumo.start`` with the configuration, ``--no-step-log true`` and
+  ``--end``, then ``simulationStep`` while ``simulation.getTime() <
+  simulation.getEndTime()`` and vehicles are expected (libsumo does not stop by
+  itself, MODEL-NOTES "SUMO facts"), then ``close``;
 - ``B``, ``roadload -q run CFG --out DIR --end S`` (the console script of the
   environment), which stops at the same time by the same rule (it draws figures only
   for the built-in scenarios);
@@ -53,11 +55,6 @@ rolling hills of ±12 m, one EV every 0.25 s) and writes a ``.sumocfg`` for it.
 --fcd-output.acceleration`` (the plain SUMO run that records the FCD, docs/plugin.md)
 with ``roadload -q fcd fcd.parquet --net NET --vtypes FILES --routes FILES`` on the FCD
 the round's own ``sumo`` run wrote; the ratio is the replay's time over the SUMO run's.
-
-``ab`` runs the listener once, in this process, alternating in blocks of four steps
-between reading SUMO's vehicle objects and reading through libsumo's public C++
-functions (:func:`ab_reads`), and prints the listener's share of SUMO's step for each
-(the steps with at least 300 vehicles).
 
 ``duel`` runs two versions of the listener on one simulation: this one and the one of
 ``--baseline DIR`` (a package tree, as for ``--baseline`` above), each built as
@@ -101,7 +98,10 @@ ROOT = Path(__file__).resolve().parents[1]
 WORK = Path(os.environ.get("ROADLOAD_BENCH_DIR", "/tmp/roadload-bench"))
 
 BARE_LOOP = """
-import sys, libsumo
+import sys
+from roadload.sim.perf import keep_freed_memory
+keep_freed_memory()  # the malloc thresholds of roadload run
+import libsumo
 cfg, end, extra = sys.argv[1], sys.argv[2], sys.argv[3:]
 libsumo.start(["sumo", "-c", cfg, "--no-step-log", "true", "--end", end] + extra)
 sim = libsumo.simulation
@@ -437,8 +437,7 @@ catalog.conn = conn
 lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
 mark("listener start (loads the compiled loops)")
 T["compiled loops"] = lis._kernels.source if lis.fused else "numpy"
-T["libsumo's C++ functions (reads, step)"] = (
-    ("objects" if conn._objects else "direct") if adapter.direct(conn) else "swig")
+T["libsumo's C++ functions (reads, step)"] = "direct" if adapter.direct(conn) else "swig"
 conn.step(); mark("SUMO step 1 [SUMO]")
 lis.step(); mark("listener step 1")
 n_sumo = n_lis = 0.0
@@ -509,14 +508,14 @@ AOT = r"""
 import json, time
 import numpy
 cpu = time.process_time
-c = cpu(); from roadload.physics import aot; k = aot.load_aot()
+c = cpu(); from roadload.sim import loops; k = loops.load_aot()
 print(json.dumps({"load of the ahead-of-time module, digest checked [s CPU]": cpu() - c}))
 """
 
 
 def numba_costs(cfg: Path, end: float, out_dir: Path) -> dict:
     """What the compiled loops cost a process: the ahead-of-time module's load (what a run
-    does, :mod:`roadload.physics.aot`), and for comparison numba's import and the first
+    does, :func:`roadload.sim.loops.load_aot`), and for comparison numba's import and the first
     call of each of its compiled functions (``ROADLOAD_KERNEL=jit``: loads its cached
     machine code; the first of the process also sets up numba's compiler), in fresh
     processes over a whole run."""
@@ -536,71 +535,7 @@ def numba_costs(cfg: Path, end: float, out_dir: Path) -> dict:
     return out
 
 
-# ------------------------------------------------------------------ ab
-
-
-def ab_reads(cfg: Path, end: float, min_vehicles: int = 300, variant: str = "objects") -> dict:
-    """Two ways of the listener's step in one run, in blocks of four steps (A B B A or
-    B A A B at random); the listener's time against SUMO's step for each, over the steps
-    with at least ``min_vehicles`` computed. ``variant="objects"``: reading SUMO's vehicle
-    objects (A, as a run does) against libsumo's public C++ functions (B); in B steps
-    the module's clock of reads is kept going (a read of no vehicle, untimed), as in a
-    run that reads every step: otherwise the first A step after a B block finds SUMO's
-    time moved by two steps and looks every vehicle up again. ``variant="advance"``:
-    the speeds and the lane tracking in one pass over the objects (A, as a run does,
-    ``StateReader.read_advance``) against the separate reads and compiled loops (B)."""
-    sys.path.insert(0, str(ROOT))
-    import numpy as np
-
-    from roadload.sim import adapter, runner
-
-    options = runner.RunOptions(config=cfg, end_s=end)
-    files, catalog, lanes, factors = runner.prepare(options)  # as roadload run reads them
-    conn = adapter.start(runner.sumo_arguments(files, options))
-    try:
-        catalog.conn = conn
-        lis = runner.RoadLoadListener(conn, lanes, catalog, rolling_factor=factors)
-        reader = lis.reader
-        objects = reader._read_speeds
-        if objects is None:
-            raise SystemExit("the vehicle objects are not available here (ROADLOAD_LIBSUMO?)")
-        mod = adapter.direct(conn)
-        no_ids, no_int, no_float = [], np.zeros(0, np.int64), np.zeros(0)
-        rng = np.random.default_rng(1)
-        lis_t, sumo_t = {True: [], False: []}, {True: [], False: []}
-        k, flip = 0, False
-        pc = time.perf_counter
-        while conn.running():
-            if k % 4 == 0:
-                flip = bool(rng.integers(2))
-            a = (k % 4 in (0, 3)) != flip
-            k += 1
-            if variant == "objects":
-                reader._read_speeds = objects if a else None
-            lis.reads_advance = a
-            t0 = pc()
-            conn.step()
-            t1 = pc()
-            lis.step()
-            t2 = pc()
-            if not a and variant == "objects":
-                mod.read_lanes_at(no_ids, no_int, no_int, no_float, reader._epoch, reader._token)
-            if lis._cs.n >= min_vehicles:
-                lis_t[a].append(t2 - t1)
-                sumo_t[a].append(t1 - t0)
-        lis.finish()
-    finally:
-        conn.close()
-    out = {}
-    names = ("objects", "public") if variant == "objects" else ("one pass", "separate")
-    for a, name in zip((True, False), names):
-        li, su = np.asarray(lis_t[a]), np.asarray(sumo_t[a])
-        out[name] = {"steps": int(li.size), "listener_ms": 1e3 * float(li.mean()),
-                     "sumo_ms": 1e3 * float(su.mean()), "share": float(li.sum() / su.sum())}
-        print(f"{name:8s} {li.size} steps with >= {min_vehicles} vehicles: listener "
-              f"{1e3 * li.mean():.3f} ms, SUMO {1e3 * su.mean():.3f} ms a step; listener / "
-              f"SUMO {100 * li.sum() / su.sum():.2f} %")
-    return out
+# ------------------------------------------------------------------ duel
 
 
 def _swap_in(mods: dict) -> dict:
@@ -708,8 +643,8 @@ def duel(cfg: Path, end: float | None, baseline: Path, rounds: int,
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "ab", "duel"))
-    ap.add_argument("config", nargs="?", default=None, help=".sumocfg (run, fcd, profile, ab)")
+    ap.add_argument("mode", choices=("run", "grid", "fcd", "profile", "duel"))
+    ap.add_argument("config", nargs="?", default=None, help=".sumocfg (run, fcd, profile)")
     ap.add_argument("--end", type=float, default=None, help="end time [s] (default: the "
                     "configuration's; grid: 600)")
     ap.add_argument("--pairs", type=int, default=5, help="rounds")
@@ -721,8 +656,6 @@ def main(argv=None) -> int:
     ap.add_argument("--paired", action="store_true",
                     help="run and grid: each kind at the same time as A, one per core "
                          "(the two see the host's load at the same moment)")
-    ap.add_argument("--ab", choices=("objects", "advance"), default="objects",
-                    help="ab: what A and B are (see ab_reads)")
     a = ap.parse_args(argv)
     if a.mode == "duel":  # (before this process imports roadload)
         if not (a.config and a.baseline):
@@ -752,8 +685,6 @@ def main(argv=None) -> int:
                             Path(a.baseline).resolve() if a.baseline else None, a.paired)
         elif a.mode == "fcd":
             res = bench_fcd(cfg, end, a.pairs, tmp)
-        elif a.mode == "ab":
-            res = ab_reads(cfg, end, variant=a.ab)
         else:
             res = profile(cfg, end, tmp)
             res["numba"] = numba_costs(cfg, end, tmp)
