@@ -52,13 +52,12 @@ from roadload.physics import accounting, core, drivetrain, tables
 from roadload.physics.accounting import (FLOAT_COLUMNS, HOT_FLOATS, HOT_INTS, INT_COLUMNS,
                                          EdgeTable)
 from roadload.physics.tables import (  # the tables' columns, compile-time constants
-    L_BASE, L_EDGE, L_END, L_FIRST, L_GEOMETRY, L_INTERNAL, L_ROLL_FACTOR, L_SHAPE_LENGTH,
-    S_ACCEL_FROM_SPEED, S_AUX_BEFORE, S_CROSS, S_DT, S_EXACT_CLIMB, S_FLAT, S_G, S_HALF_RHO,
-    S_HEAD, S_ROLL_FACTOR, S_ROLLING_COS, S_SUMO_RULE, S_SUMO_SLOPE, T_AREA, T_AUX, T_CD,
-    T_CD_AREA, T_CRR, T_ETA_GEAR, T_ETA_PROP, T_ETA_REC, T_FRONT_SHARE, T_GEAR,
-    T_INERTIAL_MASS, T_MAP, T_MASS, T_MASS_H_OVER_L, T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK,
-    T_M_MAX, T_M_REC, T_P_MAX, T_P_REC, T_RADIUS, T_RES, T_ROLL_MASS, T_THETA, T_VOLT,
-    T_YAW_K)
+    L_EDGE, L_INTERNAL, L_ROLL_FACTOR, S_ACCEL_FROM_SPEED, S_AUX_BEFORE, S_CROSS, S_DT,
+    S_EXACT_CLIMB, S_FLAT, S_G, S_HALF_RHO, S_HEAD, S_ROLL_FACTOR, S_ROLLING_COS,
+    S_SUMO_RULE, S_SUMO_SLOPE, T_AREA, T_AUX, T_CD, T_CD_AREA, T_CRR, T_ETA_GEAR,
+    T_ETA_PROP, T_ETA_REC, T_FRONT_SHARE, T_GEAR, T_INERTIAL_MASS, T_MAP, T_MASS,
+    T_MASS_H_OVER_L, T_MAX_REGEN, T_MMPEVEM, T_MU_PEAK, T_M_MAX, T_M_REC, T_P_MAX, T_P_REC,
+    T_RADIUS, T_RES, T_ROLL_MASS, T_THETA, T_VOLT, T_YAW_K)
 
 _JIT = dict(nogil=True, error_model="numpy")
 

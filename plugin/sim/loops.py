@@ -16,8 +16,8 @@ and :func:`~roadload.physics.kernel.elevations` (the step's physics and accounti
 
 - the ahead-of-time module ``roadload.sim._kernel_aot`` (built at installation by
   :mod:`roadload._build.aot` with ``numba.pycc``: no numba and no LLVM in a run), when
-  it was built from the code installed now (:func:`file_digest`, else :func:`code_digest`: a change of a docstring or a comment
-  keeps the module);
+  it was built from the code installed now (:func:`file_digest`, else
+  :func:`code_digest`: a change of a docstring or a comment keeps the module);
 - else numba's just-in-time functions (:func:`load_jit`, an INFO line says why);
 - else ImportError (the listener then runs the NumPy step).
 
