@@ -363,7 +363,7 @@ print("BOUND", any(bound), rc)
 
 
 @pytest.mark.sumo
-def test_a_module_that_fails_to_import_or_bind_gives_the_same_reports(tmp_path):
+def test_a_module_that_fails_to_import_or_bind_gives_the_same_reports(tmp_path, direct_module):
     """The automatic fallback: where roadload.sim._sumo_direct cannot be imported (not
     built) or does not bind (another libsumo), the run reads through SWIG's getters (an
     INFO line says why) and writes the same vehicles.csv, edges.csv and routes.csv, byte
@@ -381,9 +381,7 @@ def test_a_module_that_fails_to_import_or_bind_gives_the_same_reports(tmp_path):
                            text=True, cwd=tmp_path, timeout=600)
         assert p.returncode == 0, p.stderr[-2000:]
         runs[how] = (p.stdout.split()[-2:], p.stderr, out)
-    if runs["none"][0][0] != "True":
-        built.missing("roadload.sim._sumo_direct", ImportError("the run did not bind it"))
-    assert runs["none"][0] == ["True", "0"]
+    assert runs["none"][0] == ["True", "0"]  # (the module binds: the fixture found it)
     for how in ("import", "bind"):
         assert runs[how][0] == ["False", "0"], how
         assert "libsumo through its Python functions only" in runs[how][1], how
