@@ -11,7 +11,6 @@ from __future__ import annotations
 import fnmatch
 import re
 import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -164,11 +163,3 @@ def test_plain_sumo_runs_it(tmp_path):
     assert float(ev.get("routeLength")) > 490.0
     # nobody teleported
     assert "Teleports: 0" in out or "Teleports" not in out
-
-
-def test_python_m_rebuild(tmp_path):
-    out = tmp_path / "t.net.xml"
-    proc = subprocess.run([sys.executable, "-m", "roadload.io.network", "rebuild-tezpur", "-o",
-                           str(out)], capture_output=True, text=True, cwd=tmp_path, timeout=120)
-    assert proc.returncode == 0, proc.stderr
-    assert out.is_file()

@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import json
 import logging
-import math
 from pathlib import Path
 
-from roadload.physics.constants import DEFAULT_SETTINGS
 from roadload.errors import UserError
 from roadload.io.outputs import check_destination
+from roadload.settings import settings_from_options
 
 log = logging.getLogger(__name__)
 
@@ -69,44 +68,41 @@ def add_model_arguments(parser) -> None:
                    help="vTypes to skip even when electric")
 
 
-def settings_from_options(options):
-    """ModelSettings from the command-line options."""
-    from roadload.physics.accounting import SUMO_ENERGY_1_28
-    from roadload.physics.forces import air_density, air_density_from_altitude
-
-    base = SUMO_ENERGY_1_28 if options.sumo_compat else DEFAULT_SETTINGS
-    changes = {}
-    if options.rule:
-        changes["rule"] = options.rule
-    if options.pressure_pa is not None and options.temperature_c is None:
-        raise UserError("--pressure-pa needs --temperature-c")
-    if options.air_density_kgpm3 is not None:
-        changes["air_density_kgpm3"] = options.air_density_kgpm3
-    elif options.temperature_c is not None:
-        p = options.pressure_pa if options.pressure_pa is not None else 101325.0
-        changes["air_density_kgpm3"] = float(air_density(options.temperature_c + 273.15, p))
-    elif options.altitude_m is not None:
-        if not -500 <= options.altitude_m <= 11000:
-            raise UserError(f"--altitude-m {options.altitude_m} is outside the ISA "
-                            "troposphere (-500 to 11000 m)")
-        changes["air_density_kgpm3"] = float(air_density_from_altitude(options.altitude_m))
-    if options.sumo_compat and (options.wind_speed_mps or changes.get("air_density_kgpm3")):
-        raise UserError("--sumo-compat mirrors SUMO's Energy model: it has no wind and "
-                        "a fixed air density")
-    if not options.wind_speed_mps >= 0:
-        raise UserError(f"--wind-speed-mps must be >= 0, got {options.wind_speed_mps}")
-    if not math.isfinite(options.wind_from_deg):
-        raise UserError("--wind-from-deg must be a number of degrees")
-    return base.with_(**changes) if changes else base
-
-
 def comma_list(text: str) -> tuple:
     """The items of a comma-separated option value (``--trace a,b``), blanks dropped."""
     return tuple(s.strip() for s in text.split(",") if s.strip())
 
 
+#: vType whose first vehicle the built-in scenarios draw the figures for.
+FIGURE_VTYPE = "chapter-ev"
+
+
+def default_vehicle(config) -> str | None:
+    """The vehicle to draw the figures for in a built-in scenario, else None.
+
+    For a scenario shipped in :mod:`roadload.scenarios`, the first ``<vehicle>``/``<trip>``
+    of vType ``chapter-ev`` in its route files (the test-route EV).
+    """
+    import xml.etree.ElementTree as ET
+
+    from roadload import scenarios
+    from roadload.sim.runner import read_sumocfg
+
+    cfg = Path(config).resolve()
+    if scenarios.ROOT not in cfg.parents:
+        return None
+    files = read_sumocfg(cfg)
+    for path in files.route_files:
+        try:
+            for _, el in ET.iterparse(path, events=("end",)):
+                if el.tag in ("vehicle", "trip") and el.get("type") == FIGURE_VTYPE:
+                    return el.get("id")
+        except ET.ParseError:
+            return None
+    return None
+
+
 def main(options) -> int:
-    from roadload.io import figures
     from roadload.sim.perf import import_in_background
     from roadload.sim.runner import RunOptions, resolve_scenario, run
 
@@ -119,7 +115,7 @@ def main(options) -> int:
     check_destination(out, marker="summary.json")  # before the run, not after it
     trace = list(comma_list(options.trace))
     fig_vehicle = None if options.no_figures else (options.figures or
-                                                     figures.default_vehicle(cfg))
+                                                     default_vehicle(cfg))
     if fig_vehicle and fig_vehicle not in trace:
         trace.append(fig_vehicle)
     if options.end is not None and not options.end > 0:

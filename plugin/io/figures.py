@@ -14,40 +14,11 @@ trace rows of :meth:`roadload.sim.listener.RoadLoadListener.traces` (or of the F
 from __future__ import annotations
 
 import logging
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 
 log = logging.getLogger(__name__)
-
-#: vType whose first vehicle the built-in scenarios draw the figures for.
-FIGURE_VTYPE = "chapter-ev"
-
-
-def default_vehicle(config) -> str | None:
-    """The vehicle to draw the figures for in a built-in scenario, else None.
-
-    For a scenario shipped in :mod:`sumo_scenarios`, the first ``<vehicle>``/``<trip>``
-    of vType ``chapter-ev`` in its route files (the test-route EV).
-    """
-    from roadload import scenarios
-
-    from roadload.sim.runner import read_sumocfg
-
-    cfg = Path(config).resolve()
-    if scenarios.ROOT not in cfg.parents:
-        return None
-    files = read_sumocfg(cfg)
-    for path in files.route_files:
-        try:
-            for _, el in ET.iterparse(path, events=("end",)):
-                if el.tag in ("vehicle", "trip") and el.get("type") == FIGURE_VTYPE:
-                    return el.get("id")
-        except ET.ParseError:
-            return None
-    return None
-
 
 def _plt():
     import matplotlib

@@ -36,11 +36,9 @@ netconvert facts this relies on (SUMO 1.28; see docs/elevation.md, "SUMO network
 
 from __future__ import annotations
 
-import argparse
 import logging
 import os
 import subprocess
-import sys
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -786,20 +784,3 @@ def scenario_build_args(name: str) -> tuple[list[str], Path]:
     args = [ln.strip() for ln in spec.read_text().splitlines()
             if ln.strip() and not ln.lstrip().startswith("#")]
     return args, d
-
-
-def main(argv=None) -> int:
-    """``python -m roadload.io.network rebuild-tezpur [-o NET]``: same as
-    ``roadload build --scenario tezpur``."""
-    ap = argparse.ArgumentParser(prog="python -m roadload.io.network")
-    ap.add_argument("action", choices=["rebuild-tezpur"])
-    ap.add_argument("-o", "--output", help="where to write (default: the scenario's own net)")
-    o = ap.parse_args(argv)
-    from roadload.cli.main import main as cli_main
-
-    args = ["build", "--scenario", "tezpur"] + (["-o", o.output] if o.output else [])
-    return cli_main(args)
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())

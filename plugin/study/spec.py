@@ -330,7 +330,7 @@ def run_settings(settings: dict):
     the checks of ``roadload run`` (pressure without temperature, wind with sumo_compat)."""
     from types import SimpleNamespace
 
-    from roadload.cli.run import settings_from_options
+    from roadload.settings import settings_from_options
 
     s = settings
     return settings_from_options(SimpleNamespace(
