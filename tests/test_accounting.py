@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from roadload.physics.accounting import (EdgeCodes, EdgeTable, SlotTable, accounting_edges,
-                               SUMO_ENERGY_1_28)
-from roadload.physics.constants import STANDARD_GRAVITY_MPS2
+from roadload.physics.accounting import EdgeCodes, EdgeTable, SlotTable, accounting_edges
+from roadload.physics.constants import STANDARD_GRAVITY_MPS2, SUMO_COMPAT
 from roadload.physics.step import evaluate_step
 from roadload.physics.vehicle import VehicleArrays, VehicleParams
 
@@ -98,9 +97,9 @@ def test_internal_lanes_are_booked_on_the_edge_before():
 
 
 def test_sumo_energy_settings():
-    assert SUMO_ENERGY_1_28.g_mps2 == STANDARD_GRAVITY_MPS2
-    assert not SUMO_ENERGY_1_28.aux_before_efficiency
-    assert not SUMO_ENERGY_1_28.rolling_cos_grade and SUMO_ENERGY_1_28.rule == "sumo"
+    assert SUMO_COMPAT.g_mps2 == STANDARD_GRAVITY_MPS2
+    assert not SUMO_COMPAT.aux_before_efficiency
+    assert not SUMO_COMPAT.rolling_cos_grade and SUMO_COMPAT.rule == "sumo"
 
 
 def test_empty_inputs():

@@ -12,7 +12,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from roadload.sim import adapter
-from roadload.physics.accounting import SUMO_ENERGY_1_28
+from roadload.physics.constants import SUMO_COMPAT
 from roadload.sim.listener import RoadLoadListener
 from roadload.sim.runner import RunOptions, VTypeCatalog, prepare, run, sumo_arguments
 from sumo_builders import EDGES, hill_scenario, routes_xml
@@ -68,7 +68,7 @@ def test_a_teleport_jump_is_not_driving(tmp_path):
     routes = routes.replace("</routes>", extra + "</routes>")
     cfg = hill_scenario(tmp_path, routes=routes)
     fcd = tmp_path / "fcd.xml"
-    res = run(RunOptions(config=cfg, settings=SUMO_ENERGY_1_28, surfaces=False,
+    res = run(RunOptions(config=cfg, settings=SUMO_COMPAT, surfaces=False,
                          sumo_args=("--time-to-teleport", "10", "--fcd-output", str(fcd),
                                     "--precision", "6")))
     t = totals(res)
@@ -459,7 +459,7 @@ def test_vehicles_inserted_where_their_route_ends(tmp_path):
              'departSpeed="max"><route edges="AB"/></vehicle>\n')
     cfg = hill_scenario(tmp_path, routes=routes_xml(1, extra_vehicles=extra))
     batt = tmp_path / "battery.xml"
-    res = run(RunOptions(config=cfg, settings=SUMO_ENERGY_1_28, surfaces=False,
+    res = run(RunOptions(config=cfg, settings=SUMO_COMPAT, surfaces=False,
                          grade_source="sumo", sumo_args=("--device.battery.probability", "1",
                                                          "--battery-output", str(batt))))
     t = totals(res)

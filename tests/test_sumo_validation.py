@@ -2,7 +2,7 @@
 
 One libsumo run carries both: SUMO's battery device on every vehicle
 (``--device.battery.probability 1``, ``radialDragCoefficient`` 0 in the vType) and the
-plugin configured like SUMO (:data:`roadload.physics.accounting.SUMO_ENERGY_1_28`, SUMO's slope).
+plugin configured like SUMO (:data:`roadload.physics.constants.SUMO_COMPAT`, SUMO's slope).
 The plugin computes its own energy from speed, acceleration and grade; SUMO's figures
 are read only from ``--battery-output`` as the reference.
 
@@ -23,8 +23,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from roadload.physics.accounting import SUMO_ENERGY_1_28
-from roadload.physics.constants import MODEL_NOTES_SUMO_RULE
+from roadload.physics.constants import MODEL_NOTES_SUMO_RULE, SUMO_COMPAT
 from roadload.io.reports import trace_frame
 from roadload.sim.runner import RunOptions, run
 from sumo_builders import hill_scenario
@@ -56,7 +55,7 @@ def runs(tmp_path_factory):
     for source in ("sumo", "lanes"):
         batt = d / f"battery-{source}.xml"
         res = run(RunOptions(
-            config=cfg, settings=SUMO_ENERGY_1_28, surfaces=False, grade_source=source,
+            config=cfg, settings=SUMO_COMPAT, surfaces=False, grade_source=source,
             trace=ids, sumo_args=("--device.battery.probability", "1",
                                   "--battery-output", str(batt),
                                   "--battery-output.precision", "8")))
@@ -119,7 +118,7 @@ def test_model_notes_sumo_rule_is_off_by_g_and_aux(runs):
     sumo_w = float(row["sumo_wh"].iloc[0]) * 3600.0
     assert cruise["battery_w"] == pytest.approx(sumo_w, rel=1e-6)
     wheel = cruise["wheel_power_w"]
-    old = (wheel * MODEL_NOTES_SUMO_RULE.g_mps2 / SUMO_ENERGY_1_28.g_mps2 + 200.0) / 0.9
+    old = (wheel * MODEL_NOTES_SUMO_RULE.g_mps2 / SUMO_COMPAT.g_mps2 + 200.0) / 0.9
     assert abs(old - sumo_w) / sumo_w > 1e-3
 
 

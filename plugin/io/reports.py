@@ -209,16 +209,6 @@ def route_table(vehicles: dict) -> dict:
     return out
 
 
-def route_frame(vehicles):
-    """:func:`route_table` of a vehicles frame or table, as a :class:`pandas.DataFrame`."""
-    import pandas as pd
-
-    table = route_table({c: np.asarray(vehicles[c]) for c in vehicles})
-    if not _length(table):
-        return pd.DataFrame(columns=list(table))
-    return pd.DataFrame(table)
-
-
 def edge_table(edges, edge_ids) -> dict:
     """Per edge that was driven on (sorted by id): traversals, energy per traversal,
     Wh/km. A report table."""

@@ -19,17 +19,8 @@ from typing import NamedTuple
 import numpy as np
 
 from roadload.physics.battery import J_PER_WH, update_charge
-from roadload.physics.constants import SUMO_COMPAT
 from roadload.physics.step import StepResult
 from roadload.physics.tables import aligned
-
-#: Settings that reproduce SUMO 1.28's battery device exactly: the same object as
-#: :data:`roadload.physics.constants.SUMO_COMPAT` (checked step by step against ``--battery-output``
-#: on a graded road with cruising, accelerating, braking and standing vehicles: 2e-9
-#: relative per vehicle, tests/test_sumo_validation.py). SUMO 1.28 differs from
-#: MODEL-NOTES's description (:data:`roadload.physics.constants.MODEL_NOTES_SUMO_RULE`) in g
-#: (9.80665, not 9.81) and in adding ``constantPowerIntake`` after the efficiency.
-SUMO_ENERGY_1_28 = SUMO_COMPAT
 
 #: Per-slot accumulators (float), all summed over the steps a vehicle is driven.
 ENERGY_FIELDS = (
