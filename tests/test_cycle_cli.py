@@ -13,6 +13,7 @@ from roadload.cli import main as cli
 from roadload.io.cycles import load_cycle, read_cycle_csv
 from roadload.cycles.model import constant_speed_range, run_cycle
 from roadload.errors import UserError
+from roadload.physics.constants import SUMO_COMPAT
 from roadload.io.vtypes import resolve_vehicle
 
 
@@ -174,3 +175,52 @@ def test_range_per_cycle_table(capsys):
 def test_range_bad_arguments(capsys, args, pattern):
     rc, _, err = run_cli(args, capsys)
     assert rc == 2 and pattern in err
+
+
+# ------------------------------------------- --sumo-compat: one name in every command
+
+
+def test_cycle_sumo_compat_runs_sumos_rules(capsys):
+    rc, out, err = run_cli(["cycle", "UDDS", "--vehicle", "chapter-ev", "--sumo-compat", "--json"],
+                           capsys)
+    assert rc == 0 and "deprecated" not in err
+    s = json.loads(out)["cycles"][0]
+    veh = resolve_vehicle("chapter-ev")
+    compat = run_cycle(load_cycle("UDDS"), veh, SUMO_COMPAT).summary()
+    default = run_cycle(load_cycle("UDDS"), veh).summary()
+    assert s["battery_wh"] == pytest.approx(compat["battery_wh"], rel=1e-12)
+    # the rules differ enough to tell (g, the integration rule, P_aux after the efficiency)
+    assert abs(compat["battery_wh"] - default["battery_wh"]) > 1e-3 * default["battery_wh"]
+
+
+def test_sumo_rules_is_a_deprecated_name_of_sumo_compat(capsys):
+    args = ["cycle", "UDDS", "--vehicle", "chapter-ev", "--json"]
+    rc, compat, err = run_cli(args + ["--sumo-compat"], capsys)
+    assert rc == 0 and err == ""
+    rc, old, err = run_cli(args + ["--sumo-rules"], capsys)
+    assert rc == 0 and old == compat
+    assert err.splitlines() == ["roadload: WARNING: --sumo-rules is deprecated, use --sumo-compat "
+                                "(the same)"]
+    # range takes both names too (the options are shared)
+    rc, out, err = run_cli(["range", "--speed-kmh", "40", "--grade-deg", "2", "--json",
+                            "--sumo-rules"], capsys)
+    assert rc == 0 and "deprecated" in err
+    assert json.loads(out)["settings"]["rule"] == SUMO_COMPAT.rule == "sumo"
+
+
+def test_help_names_sumo_compat_only(capsys):
+    for command in ("cycle", "range", "run", "fcd"):
+        with pytest.raises(SystemExit):
+            cli.main([command, "--help"])
+        out, _ = capsys.readouterr()
+        assert "--sumo-compat" in out and "--sumo-rules" not in out, command
+
+
+def test_range_sumo_compat(capsys):
+    rc, out, _ = run_cli(["range", "--vehicle", "chapter-ev", "--speed-kmh", "40", "--grade-deg",
+                          "0:2:1", "--json", "--sumo-compat"], capsys)
+    assert rc == 0
+    cs = json.loads(out)["constant_speed"][0]
+    ref = constant_speed_range(resolve_vehicle("chapter-ev"), 40 / 3.6, np.deg2rad([0, 1, 2]),
+                               SUMO_COMPAT)
+    assert_allclose(cs["range_km"], ref.range_km, rtol=1e-12)

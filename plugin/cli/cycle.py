@@ -14,6 +14,7 @@ and the figures ``fig_4_18_force.png`` and ``fig_4_19_power.png``.
 
 from __future__ import annotations
 
+import argparse
 import json
 from dataclasses import asdict
 import logging
@@ -41,15 +42,34 @@ def add_vehicle_arguments(parser) -> None:
                         help="heading of the vehicle, clockwise from north [deg] (default 0)")
     parser.add_argument("--air-density-kgpm3", type=float, default=None, metavar="RHO",
                         help=f"air density [kg/m³] (default {DEFAULT_SETTINGS.air_density_kgpm3})")
-    parser.add_argument("--sumo-rules", action="store_true",
-                        help="use SUMO 1.28's Energy-model rules (g = 9.80665, no cos θ on "
-                             "rolling, end-of-step speed, P_aux after the efficiency); for an "
-                             "MMPEVEM vehicle SUMO's MMPEVEM road load feeds its drivetrain")
+    parser.add_argument("--sumo-compat", action="store_true",
+                        help="configure the model like SUMO 1.28's Energy model (g = 9.80665, "
+                             "no cos θ on rolling, end-of-step speed, P_aux after the "
+                             "efficiency); for an MMPEVEM vehicle SUMO's MMPEVEM road load "
+                             "feeds its drivetrain")
+    # the option's former name here, kept working for a while: one warning line
+    parser.add_argument("--sumo-rules", action=DeprecatedFlag, dest="sumo_compat",
+                        help=argparse.SUPPRESS)
+
+
+class DeprecatedFlag(argparse.Action):
+    """A former name of a flag (``--sumo-rules`` of ``--sumo-compat``): sets ``dest`` and
+    prints one line on stderr naming the option to use."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        kwargs.pop("nargs", None)
+        super().__init__(option_strings, dest, nargs=0, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, True)
+        name = "--" + self.dest.replace("_", "-")
+        print(f"roadload: WARNING: {option_string} is deprecated, use {name} (the same)",
+              file=sys.stderr)
 
 
 def settings_from(options):
     """The ModelSettings of the options."""
-    settings = SUMO_COMPAT if options.sumo_rules else DEFAULT_SETTINGS
+    settings = SUMO_COMPAT if options.sumo_compat else DEFAULT_SETTINGS
     if options.air_density_kgpm3 is not None:
         settings = settings.with_(air_density_kgpm3=options.air_density_kgpm3)
     return settings
