@@ -172,7 +172,7 @@ def _edc(tmp_path, cycle, name, slope_deg):
 
 
 @pytest.mark.parametrize("name,slope_deg", [("VW_ID3", 0.0), ("Citroen_e-C4", 3.0)])
-def test_sumo_rules_cycle_equals_emissions_driving_cycle(tmp_path, name, slope_deg):
+def test_sumo_compat_cycle_equals_emissions_driving_cycle(tmp_path, name, slope_deg):
     # SUMO's own tool drives the WLTC class 3b with the vType from SUMO's file; with
     # SUMO's rules our cycle run must give its energy step by step (it prints 6 digits)
     c = load_cycle("WLTC3b")
