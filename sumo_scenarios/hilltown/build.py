@@ -1,6 +1,6 @@
 """Build the ``hilltown`` scenario: a small town on hillocks, with three demand levels.
 
-Run ``python -m sumo_scenarios.hilltown.build`` to regenerate every shipped file from
+Run ``python -m roadload.scenarios.hilltown.build`` to regenerate every shipped file from
 scratch (deterministic: fixed seeds). What it does:
 
 1. a street grid of 7 × 6 junctions, 170 m apart, jittered by up to ±15 m so the town is

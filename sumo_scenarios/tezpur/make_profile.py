@@ -1,6 +1,6 @@
 """Make the RECONSTRUCTED Tezpur test-route profile (see README.md: what is real, what is not).
 
-    python -m sumo_scenarios.tezpur.make_profile      # rewrites tezpur.profile.csv/.json
+    python -m roadload.scenarios.tezpur.make_profile      # rewrites tezpur.profile.csv/.json
 
 The chapter's surveyed elevations are not published. What it says about them (section
 4.6, Figs 4.10/4.11): a test route of about 500 m in Tezpur, Assam; elevations from a
