@@ -60,7 +60,8 @@ def test_run_writes_every_report(report):
 def test_duarouter_routes_on_the_edgedata(report):
     d, cfg, out, r = report
     root = ET.parse(out / "edgedata.xml").getroot()
-    edges = {e.get("id"): float(e.get("energy_wh")) for e in root.iter("edge")}
+    edges = {e.get("id"): float(e.get("energy_wh")) for e in root.iter("edge")
+             if e.get("energy_wh") is not None}
     assert set(edges) == {"AB", "BC", "CD", "DE"}
     assert edges["BC"] < edges["AB"]          # downhill is cheaper than uphill
     trips = d / "trips.xml"
@@ -68,7 +69,7 @@ def test_duarouter_routes_on_the_edgedata(report):
     routed = d / "routed.rou.xml"
     p = subprocess.run([binary("duarouter"), "-n", str(d / "hill.net.xml"), "--route-files",
                         str(trips), "--weight-files", str(out / "edgedata.xml"),
-                        "--weight-attribute", "energy_wh", "-o", str(routed)],
+                        "--weight-attribute", "routing_wh", "-o", str(routed)],
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     route = ET.parse(routed).getroot().find("vehicle/route")

@@ -169,6 +169,9 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
     vehicles = reports.vehicle_table(meta, totals, book.edge_ids, end_time_s,
                                      book.mmpevem_vtypes)
     edges = reports.edge_table(book.edges, book.edge_ids)
+    routing = edgedata_routing(book, meta, extra.get("net_file"))
+    if routing is not None:
+        extra["edgedata"] = routing.summary()
     traces = reports.trace_frame(book.traces()) if book.trace_ids else None
     s = book.settings
     info = {}
@@ -190,8 +193,24 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
         lane_index_has_elevation=bool(book.lanes.has_elevation),
         traced=sorted(book.trace_ids), **info)
     return reports.write_reports(out, vehicles=vehicles, edges=edges, summary=summary,
-                                 traces=traces, begin_s=0.0, end_s=end_time_s,
-                                 text_files=text_files, figure_writer=writer)
+                                 traces=traces, begin_s=0.0, end_s=end_time_s + book.dt_s,
+                                 text_files=text_files, figure_writer=writer, routing=routing)
+
+
+def edgedata_routing(book, meta, net_file):
+    """``routing_wh`` of edgedata.xml (:mod:`roadload.io.edgedata`) for the vType with
+    the most vehicles; None without vehicles or network."""
+    from roadload.io import edgedata
+    from roadload.io.net import road_graph
+
+    vtype = edgedata.reference_vtype(m["vtype"] for m in meta)
+    if vtype is None or not net_file:
+        return None
+    (params, _), attrs = book.vtype(vtype)
+    return edgedata.routing_weights(
+        road_graph(net_file), vtype, params, attrs, edge_ids=book.edge_ids, edges=book.edges,
+        settings=book.settings, wind_speed_mps=book.wind_speed_mps,
+        wind_from_deg=book.wind_from_deg)
 
 
 def print_summary(summary: dict, path: Path) -> None:

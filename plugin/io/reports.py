@@ -6,15 +6,16 @@ is complete, or says in ``summary.json`` (``"status": "partial"``) and in a
 ``PARTIAL.txt`` file that it is not.
 
 The SUMO ``edgeData`` file (``edgedata.xml``) has one interval over the run and per
-edge the attributes ``energy_wh`` (mean battery energy of one traversal, the weight to
-route on), ``wh_per_km``, ``traversals``, ``traveltime`` (mean seconds per traversal)
-and ``sampledSeconds``. It is a SUMO meandata file, so::
+edge the attributes ``energy_wh`` (mean battery energy of one traversal, for reading),
+``wh_per_km``, ``traversals``, ``traveltime`` (mean seconds per traversal),
+``sampledSeconds`` and ``routing_wh``, the weight to route on
+(:mod:`roadload.io.edgedata`: never negative, on every normal and internal edge, the
+static model where nothing was measured). It is a SUMO meandata file, so::
 
     duarouter -n NET --route-files TRIPS --weight-files edgedata.xml \\
-              --weight-attribute energy_wh -o routes.xml
+              --weight-attribute routing_wh -o routes.xml
 
-routes on the measured energy. Downhill edges can have a negative energy; SUMO's
-routers accept the values as they are (see docs/plugin.md on negative weights).
+routes on the energy.
 """
 
 from __future__ import annotations
@@ -277,29 +278,32 @@ def quoteattr(text: str) -> str:
 
 
 def write_edgedata(path, edges: dict, begin_s: float, end_s: float,
-                   interval_id: str = "roadload") -> None:
+                   interval_id: str = "roadload", routing=None) -> None:
     """A SUMO meandata (edgeData) file with the energy per traversal as ``energy_wh``
-    (``edges``: :func:`edge_table`)."""
+    (``edges``: :func:`edge_table`) and, with ``routing``
+    (:class:`roadload.io.edgedata.RoutingWeights`), the weight to route on,
+    ``routing_wh``, on every edge (:mod:`roadload.io.edgedata`)."""
+    from roadload.io.edgedata import ROUTING_ATTRIBUTE, edge_lines
+
     with open(path, "w", encoding="utf-8") as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n')
         # (no double hyphen inside an XML comment)
-        f.write("<!-- sumo-roadload: measured battery energy per edge traversal [Wh]; route "
-                "on it with the duarouter options weight-files (this file) and "
-                "weight-attribute energy_wh -->\n")
+        if routing is None:
+            f.write("<!-- sumo-roadload: measured battery energy per edge traversal [Wh]; route "
+                    "on it with the duarouter options weight-files (this file) and "
+                    "weight-attribute energy_wh -->\n")
+        else:
+            f.write("<!-- sumo-roadload: energy_wh is the measured battery energy per edge "
+                    "traversal [Wh]; route with the duarouter options weight-files (this "
+                    f"file) and weight-attribute {ROUTING_ATTRIBUTE}: the energy of vType "
+                    f"'{routing.vtype}' (measured, else the static model) reduced by a "
+                    "potential, never negative, on every normal and internal edge -->\n")
         # no schema reference: SUMO's meandata schema does not declare energy_wh, and
         # duarouter validates against a referenced schema ("attribute not declared")
         f.write("<meandata>\n")
         f.write(f'    <interval begin="{begin_s:.2f}" end="{max(end_s, begin_s):.2f}" '
                 f'id={quoteattr(interval_id)}>\n')
-        if _length(edges):
-            rows = np.flatnonzero(np.asarray(edges["traversals"]) > 0)
-            for eid, trav, wh, wpk, time_s in zip(
-                    *(np.asarray(edges[c])[rows].tolist() for c in (
-                        "edge_id", "traversals", "wh_per_traversal", "wh_per_km", "time_s"))):
-                tt = time_s / trav
-                f.write(f"        <edge id={quoteattr(eid)} energy_wh=\"{wh:.6f}\" "
-                        f"wh_per_km=\"{wpk:.4f}\" traversals=\"{trav}\" "
-                        f"traveltime=\"{tt:.3f}\" sampledSeconds=\"{time_s:.2f}\"/>\n")
+        f.writelines(edge_lines(edges, routing, quoteattr))
         f.write("    </interval>\n</meandata>\n")
 
 
@@ -325,7 +329,7 @@ def _json_default(o):
 
 def write_reports(out_dir, *, vehicles: dict, edges: dict, summary: dict, traces=None,
                   begin_s: float = 0.0, end_s: float = 0.0, text_files=None,
-                  figure_writer=None) -> Path:
+                  figure_writer=None, routing=None) -> Path:
     """Write every report into ``out_dir`` at once, through :func:`roadload.io.outputs.staged_dir`.
 
     ``vehicles`` and ``edges`` are report tables (:func:`vehicle_table`,
@@ -343,7 +347,7 @@ def write_reports(out_dir, *, vehicles: dict, edges: dict, summary: dict, traces
         write_csv(tmp / "vehicles.csv", vehicles)
         write_csv(tmp / "routes.csv", route_table(vehicles))
         write_csv(tmp / "edges.csv", edges)
-        write_edgedata(tmp / "edgedata.xml", edges, begin_s, end_s)
+        write_edgedata(tmp / "edgedata.xml", edges, begin_s, end_s, routing=routing)
         files = ["vehicles.csv", "routes.csv", "edges.csv", "edgedata.xml"]
         if traces is not None and not traces.empty:
             traces.to_parquet(tmp / "traces.parquet", index=False)

@@ -682,6 +682,113 @@ class Router:
                            self._clamped, len(self._arcs))
 
 
+def measured_costs(graph: RoadGraph, static: EdgeCosts, measured_j, measured) -> EdgeCosts:
+    """Costs with measured values where there are measurements, static ones elsewhere.
+
+    ``measured_j`` is, per edge, the mean measured cost of one traversal of the edge
+    and of the junction after it (the plugin books a junction passage on the edge
+    before it); ``measured`` (bool per edge) says where it counts. The arc A→B costs
+    the junction (A's measured value has it already: 0 when A is measured, else the
+    static junction chain and stop) plus B (measured, else static): a route's cost is
+    the sum over its edges of the measured value or the static edge and the static
+    junction after it, each junction counted once. With no measurement this is
+    ``static`` itself. The potential is the static one. [J]
+    """
+    m = np.asarray(measured, dtype=bool)
+    values = np.where(m, np.asarray(measured_j, dtype=float), static.edge_j)
+    junction = np.where(m[graph.arc_from], 0.0, static.junction_j)
+    return EdgeCosts(values, junction, junction + values[graph.arc_to], static.potential_j,
+                     static.unit)
+
+
+class ElementWeights(NamedTuple):
+    """Non-negative per-edge weights for an edge-based router such as SUMO's duarouter,
+    with the same least-cost routes as :class:`Router` on the same costs
+    (:func:`element_weights`).
+
+    edge : weight of each normal edge (graph codes). [J]
+    internal : weight of each internal edge (``:junction_i``) that a connection passes;
+        0 for all but the first internal edge of a connection. [J]
+    unplaced_arcs : allowed arcs whose weight above their edge's (the turn's share) had
+        no internal edge to go on (a network without internal links); 0 means exact.
+    shared_internal : internal edges that are the first of connections to different
+        edges with different shares (the smallest share is kept); 0 means exact.
+    """
+
+    edge: np.ndarray
+    internal: dict
+    unplaced_arcs: int
+    shared_internal: int
+
+
+def element_weights(graph: RoadGraph, costs: EdgeCosts, vclass: str | None = None) -> ElementWeights:
+    """Split the reduced arc costs :class:`Router` searches on into weights of edges.
+
+    SUMO's routers add up weights of edges: a route's effort is the sum over its edges
+    but the last, each with the internal edges (``via``) of the connection that leaves
+    it (``SUMOAbstractRouter::updateViaEdgeCost``). Here the reduced cost r(A→B) of each
+    arc (:func:`reduced_arc_costs`, clamped at zero where negative as :class:`Router`
+    clamps it) is split into
+
+        w(B) = min over the arcs A→B of r(A→B)          (on the normal edge B)
+        x(A→B) = r(A→B) − w(B) ≥ 0                      (on the connection's first
+                                                          internal edge)
+
+    Along a route O, B1, ..., D the edges but the last and the internal edges sum to
+    w(O) + Σ r(arc) − w(D): the arcs' reduced costs plus a constant of the OD pair, so
+    an edge-based router that reads these weights minimises what :class:`Router`
+    minimises, and (reduced costs summing to the true cost minus φ(D) − φ(O)) the true
+    cost. An edge that no allowed arc enters gets w = 0 (it can only be an origin,
+    whose weight is a constant of the OD pair). Several connections between A and B
+    through the same internal edge are merged into the cheapest, as :class:`Router`
+    merges them.
+
+    Parameters
+    ----------
+    graph : RoadGraph
+    costs : EdgeCosts
+        Energy (or other) costs with their potential. [J]
+    vclass : str, optional
+        Only the arcs and edges this vClass may use (as :class:`Router`).
+
+    Returns
+    -------
+    ElementWeights
+        [J]
+    """
+    arcs = Router(graph, vclass)._arcs
+    r = np.maximum(reduced_arc_costs(graph, costs)[arcs], 0.0)
+    to = graph.arc_to[arcs]
+    edge = np.full(graph.n_edges, np.inf)
+    np.minimum.at(edge, to, r)
+    edge[~np.isfinite(edge)] = 0.0
+    share = r - edge[to]
+    internal: dict[str, float] = {}
+    first_to: dict[str, int] = {}
+    for chain in graph.arc_internal:
+        for x in chain:
+            internal.setdefault(x, 0.0)
+    unplaced = 0
+    shared = 0
+    best: dict[str, float] = {}
+    for k, a in enumerate(arcs.tolist()):
+        chain = graph.arc_internal[a]
+        if not chain:
+            unplaced += int(share[k] > 0.0)
+            continue
+        x = chain[0]
+        b = int(to[k])
+        if x in best:
+            if first_to[x] != b and share[k] != best[x]:
+                shared += 1
+            best[x] = min(best[x], float(share[k]))
+        else:
+            best[x] = float(share[k])
+            first_to[x] = b
+    internal.update(best)
+    return ElementWeights(edge, internal, unplaced, shared)
+
+
 def route_cost(graph: RoadGraph, costs: EdgeCosts, edges: Sequence) -> float:
     """True cost of a route (codes or ids): first edge plus the cheapest arc of each step."""
     codes, steps = graph.route_steps(edges)

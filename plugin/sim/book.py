@@ -731,3 +731,9 @@ class EnergyBook:
     def slot_vtypes(self, slots) -> list:
         """vType id of the vehicle in each slot ("" for a free slot)."""
         return [self._slot_meta.get(int(s), {}).get("vtype", "") for s in slots]
+
+    def vtype(self, type_id: str):
+        """``(VehicleParams or None, reason)`` of a vType, and its XML attributes ({} for a
+        type no file defines), as the run mapped it (its ``vtype_params``)."""
+        defs = getattr(self._vtype_params, "defs", {})
+        return self._vtype_params(type_id), (defs[type_id].attrs if type_id in defs else {})
