@@ -93,6 +93,24 @@ def test_the_steps_at_which_sumo_returns_nan_are_counted(runs):
     assert (at_limit[nan_sumo > 0] > 0).all()
 
 
+def energy_flow(vehicles):
+    """P_cells = P_wheel + P_gear + P_friction − P_deficit + P_loss + P_aux + R·I², summed
+    over a trip (see test_default_mode_energy_flow_adds_up)."""
+    return (vehicles["wheel_wh"] + vehicles["gear_loss_wh"] + vehicles["friction_brake_wh"]
+            - vehicles["traction_deficit_wh"] + vehicles["motor_loss_wh"]
+            + vehicles["aux_wh"] + vehicles["battery_loss_wh"])
+
+
+def test_sumo_compat_energy_flow_adds_up(runs):
+    """Under --sumo-compat the wheel columns are those of SUMO's MMPEVEM road load, the
+    one the drivetrain is fed with (they were the Energy model's, 22 Wh off on one
+    vehicle of the city, issue 27), and its parts add up to the wheel energy."""
+    ours = runs[1]
+    np.testing.assert_allclose(ours["battery_wh"], energy_flow(ours), rtol=0, atol=1e-3)
+    parts = ours["roll_wh"] + ours["grade_wh"] + ours["aero_wh"] + ours["inertia_wh"]
+    np.testing.assert_allclose(parts, ours["wheel_wh"], rtol=1e-9, atol=1e-9)
+
+
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory):
     """``roadload run`` of the same configuration in the default mode, one vehicle traced."""
@@ -119,9 +137,7 @@ def test_default_mode_energy_flow_adds_up(default_run):
     # definitions: driving P_gear = P_motor·(1 − η), P_deficit = P_wheel − P_motor·η;
     # braking P_gear = |P_motor|·(1/η − 1), P_friction = P_motor/η − P_wheel) and
     # P_cells = P_motor + P_loss + P_aux + R·I², so over a trip:
-    expected = (vehicles["wheel_wh"] + vehicles["gear_loss_wh"] + vehicles["friction_brake_wh"]
-                - vehicles["traction_deficit_wh"] + vehicles["motor_loss_wh"]
-                + vehicles["aux_wh"] + vehicles["battery_loss_wh"])
+    expected = energy_flow(vehicles)
     # (at standstill the motor turns at SUMO's ω = 1e-6 rad/s: P_motor = M·1e-6, not 0)
     np.testing.assert_allclose(vehicles["battery_wh"], expected, rtol=0, atol=1e-3)
     assert (vehicles["gear_loss_wh"] > 0).all() and (vehicles["battery_loss_wh"] > 0).all()

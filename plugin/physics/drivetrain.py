@@ -576,6 +576,26 @@ def sumo_traction(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radi
     return force, v_mean
 
 
+def sumo_traction_parts(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radius_m,
+                        moment_of_inertia_kgm2, roll_coefficient, drag_coefficient,
+                        front_area_m2):
+    """:func:`sumo_traction`'s force in its parts, for the report's split of the wheel
+    energy (the parts times v̄·Δt add up to F·v̄·Δt, the wheel energy the drivetrain is
+    fed): inertia m·a·e_i, grade m·g·sin α, rolling m·g·cos α·c_rr (0 at a mean speed
+    ≤ 1e-6) and drag ½ρ c_d A v̄², with the same operations, so that
+    ((inertia + grade) + rolling) + drag is :func:`sumo_traction`'s F bit for bit.
+    Scalars or arrays alike (compiled by :mod:`roadload.physics.kernel`).
+
+    [m/s], [m/s²], [-], [-], [s], [kg], [m], [kg·m²], [-], [-], [m²]
+    -> (inertia [N], grade [N], rolling [N], drag [N], v̄ [m/s])."""
+    e_i = 1.0 + moment_of_inertia_kgm2 / (mass_kg * wheel_radius_m * wheel_radius_m)
+    v_mean = v_end - 0.5 * a_step * dt_s
+    rolling = (mass_kg * GRAVITY_MPS2 * cos_alpha * roll_coefficient) * (
+        1.0 * (np.abs(v_mean) > EPS))
+    return (mass_kg * a_step * e_i, mass_kg * GRAVITY_MPS2 * sin_alpha, rolling,
+            0.5 * drag_coefficient * front_area_m2 * RHO_AIR_KGPM3 * v_mean * v_mean, v_mean)
+
+
 def wheel_input(v_eval_mps, wheel_j, total_n, dt_s):
     """What this project's road load hands the drivetrain in a step (default mode): the
     wheel force F = E_wheel/(Δt·v̄) at the step's evaluation speed v̄, so that F·v̄·Δt is

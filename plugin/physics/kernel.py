@@ -145,7 +145,7 @@ _slips, _charge_after = compiled.slips, compiled.charge_after
 #: the scalar twin of :func:`roadload.physics.drivetrain.drivetrain_power`) and the two
 #: road-load inputs it takes, compiled from the functions the NumPy step runs on arrays.
 _loss_at, _drive_point = drivetrain.point_functions(_jit)
-_sumo_traction = _jit(drivetrain.sumo_traction)
+_sumo_traction_parts = _jit(drivetrain.sumo_traction_parts)
 _wheel_input = _jit(drivetrain.wheel_input)
 
 #: A digest of :mod:`roadload.physics.core`'s and :mod:`roadload.physics.drivetrain`'s source. The loops below close over it, so
@@ -329,14 +329,22 @@ def _step_account(digest=CORE_DIGEST):
                 v_end, v, v_prev, dt, total, grade, inertia, wheel_power, mass,
                 inertial_mass, climb, g, rule_sumo, exact_climb)
             aux = tp[t, T_AUX]
+            e_roll, e_aero = roll * vdt, aero * vdt
             p_battery, p_traction, p_regen, friction = _battery_flows(
                 mean_power, aux, tp[t, T_ETA_PROP], tp[t, T_ETA_REC], tp[t, T_MAX_REGEN],
                 aux_before)
             if tp[t, T_MMPEVEM] != 0.0:  # the MMPEVEM drivetrain (book.EnergyBook._drivetrain)
                 if rule_sumo:
-                    f_w, v_w = _sumo_traction(v_end, a, sg, cg, dt, mass, tp[t, T_RADIUS],
-                                              tp[t, T_THETA], tp[t, T_CRR], tp[t, T_CD],
-                                              tp[t, T_AREA])
+                    f_in, f_gr, f_rr, f_d, v_w = _sumo_traction_parts(
+                        v_end, a, sg, cg, dt, mass, tp[t, T_RADIUS], tp[t, T_THETA],
+                        tp[t, T_CRR], tp[t, T_CD], tp[t, T_AREA])
+                    f_w = f_in + f_gr + f_rr + f_d
+                    # the wheel columns are those of this road load, so that the split
+                    # adds up to the battery energy (book.EnergyBook._sumo_wheel_split)
+                    w_dt = v_w * dt
+                    e_roll, e_grade, e_aero = f_rr * w_dt, f_gr * w_dt, f_d * w_dt
+                    e_inertia, e_wheel = f_in * w_dt, f_w * w_dt
+                    total = f_w  # (the force the wheels pass: slip)
                 else:
                     f_w, v_w = _wheel_input(v, e_wheel, total, dt)
                 k = int(tp[t, T_MAP])
@@ -371,9 +379,9 @@ def _step_account(digest=CORE_DIGEST):
             sf[s, _AUX] += aux * dt
             sf[s, _FRICTION] += friction * dt
             sf[s, _WHEEL] += e_wheel
-            sf[s, _ROLL] += roll * vdt
+            sf[s, _ROLL] += e_roll
             sf[s, _GRADE] += e_grade
-            sf[s, _AERO] += aero * vdt
+            sf[s, _AERO] += e_aero
             sf[s, _INERTIA] += e_inertia
             sf[s, _DISTANCE] += vdt
             sf[s, _DRIVING] += dt

@@ -266,3 +266,42 @@ def drivetrain_step(vehicles: VehicleArrays, maps, speed_mps, accel_mps2, sin_gr
     net = out.battery_w - p.aux_power_w
     return out, BatteryPower(out.battery_w, np.maximum(net, 0.0), np.maximum(-net, 0.0),
                              p.aux_power_w, out.friction_brake_w)
+
+
+def sumo_wheel_split(res: StepResult, mask, vehicles: VehicleArrays, speed_mps, accel_mps2,
+                     sin_grade, cos_grade, dt_s: float) -> None:
+    """With SUMO's rule, give the MMPEVEM entries of ``res`` (``mask``; ``vehicles`` are
+    those entries) the forces and wheel energies of SUMO's MMPEVEM road load
+    (:func:`roadload.physics.drivetrain.sumo_traction_parts`), the road load their
+    drivetrain is fed with, so that the report's split adds up to the battery energy:
+    battery = wheel + gear loss + friction brakes − deficit + motor loss + P_aux + R·I²
+    (issue 27; before, the wheel columns were those of the Energy model). Each part's
+    energy is part·(v̄·Δt), the wheel energy F·(v̄·Δt), as the compiled step
+    (:mod:`roadload.physics.kernel`) books them. Changes ``res`` in place.
+
+    [m/s], [m/s²], [-], [-], [s]"""
+    from roadload.physics.drivetrain import sumo_traction_parts
+
+    p = vehicles
+    pick = lambda x: np.broadcast_to(np.asarray(x, float), mask.shape)[mask]  # noqa: E731
+    f_in, f_gr, f_rr, f_d, v_mean = sumo_traction_parts(
+        pick(speed_mps), pick(accel_mps2), pick(sin_grade), pick(cos_grade), dt_s, p.mass_kg,
+        p.wheel_radius_m, p.moment_of_inertia_kgm2, p.roll_coefficient, p.drag_coefficient,
+        p.front_area_m2)
+    total = f_in + f_gr + f_rr + f_d
+    w_dt = v_mean * dt_s
+    energies = {"roll_j": f_rr * w_dt, "grade_j": f_gr * w_dt, "aero_j": f_d * w_dt,
+                "inertia_j": f_in * w_dt}
+    for key, value in energies.items():
+        full = np.array(np.broadcast_to(getattr(res, key), mask.shape), dtype=float)
+        full[mask] = value
+        res._cache[key] = full
+    wheel = np.array(np.broadcast_to(res.wheel_j, mask.shape), dtype=float)
+    wheel[mask] = total * w_dt
+    res.wheel_j = wheel
+    forces = []
+    for name, value in zip(RoadLoad._fields, (f_rr, f_gr, f_d, f_in, total, total * v_mean)):
+        full = np.array(np.broadcast_to(getattr(res.forces, name), mask.shape), dtype=float)
+        full[mask] = value
+        forces.append(full)
+    res.forces = RoadLoad(*forces)

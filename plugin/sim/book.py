@@ -24,7 +24,8 @@ from roadload.physics.constants import DEFAULT_SETTINGS, ModelSettings
 from roadload.errors import UserError
 from roadload.physics.drivetrain import map_rows
 from roadload.physics import tables
-from roadload.physics.step import drivetrain_step, evaluate_step, step_kinematics
+from roadload.physics.step import (drivetrain_step, evaluate_step, step_kinematics,
+                                   sumo_wheel_split)
 from roadload.physics.forces import wind_components
 from roadload.physics.vehicle import VehicleArrays, VehicleParams
 
@@ -423,6 +424,9 @@ class EnergyBook:
             col[mask] = part
         res.battery = full
         res.battery_j = full.battery_w * self.dt_s
+        if self.settings.rule == "sumo":  # the wheel columns of the road load fed (issue 27)
+            sumo_wheel_split(res, mask, va.take(mask), speed_mps, accel_mps2, sin_g, cos_g,
+                             self.dt_s)
         return mask, drive
 
     # the parts of a step that account() and the compiled step share
