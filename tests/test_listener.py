@@ -76,8 +76,9 @@ def test_a_teleport_jump_is_not_driving(tmp_path):
     assert "Teleporting vehicle 'stuck'" in res.sumo_log
     rows = fcd_rows(fcd)
     # SUMO's rule (end-of-step speed): distance = Σ v·Δt over the counted steps. The
-    # insertion row is not counted; for 'stuck' neither is the row where the teleport
-    # ended (it reappears 200 m further on, at full speed).
+    # insertion row is not counted; for 'stuck' the row where the teleport ended (it
+    # reappears 200 m further on, at full speed) is counted at rest, as SUMO's battery
+    # device counts it (test_the_step_a_teleport_ends_is_charged_as_by_sumo): no distance.
     jump_row = [r for r in rows["stuck"] if r[1] > 19.0 and r[0] < 40]
     assert len(jump_row) == 1
     expected = sum(v for _, v in rows["stuck"][1:]) - jump_row[0][1]
@@ -85,7 +86,54 @@ def test_a_teleport_jump_is_not_driving(tmp_path):
     assert t["blocker"]["distance_m"] == pytest.approx(sum(v for _, v in rows["blocker"][1:]),
                                                        rel=1e-9)
     assert t["stuck"]["distance_m"] < t["blocker"]["distance_m"] - 150.0
-    assert t["stuck"]["steps"] == len(rows["stuck"]) - 2
+    assert t["stuck"]["steps"] == len(rows["stuck"]) - 1
+
+
+def test_the_step_a_teleport_ends_is_charged_as_by_sumo(tmp_path):
+    """SUMO's battery device charges the step in which a teleport ends (the auxiliaries
+    at rest, though the vehicle is put back at full speed); so does the listener, and
+    every step of both vehicles is SUMO's (--sumo-compat --grade-source sumo; issue 27:
+    on the city 227 such steps, 6.4 Wh, were missing)."""
+    import xml.etree.ElementTree as ET
+
+    extra = """    <vehicle id="blocker" type="ev" route="r" depart="0" departSpeed="0">
+        <stop lane="AB_0" endPos="200" duration="100"/>
+    </vehicle>
+    <vehicle id="stuck" type="ev" route="r" depart="5"/>
+"""
+    routes = routes_xml(0).replace('    <vehicle id="car0" type="ice" route="r" depart="3"/>\n', "")
+    cfg = hill_scenario(tmp_path, routes=routes.replace("</routes>", extra + "</routes>"))
+    battery = tmp_path / "battery.xml"
+    steps = {}
+
+    def per_step(lis, time_s):
+        for vid in ("blocker", "stuck"):
+            s = lis.slot_of(vid)
+            if s is not None:
+                steps[(vid, time_s)] = lis.table.battery_j[s] / 3600.0
+
+    res = run(RunOptions(config=cfg, settings=SUMO_ENERGY_1_28, surfaces=False,
+                         grade_source="sumo", hooks=(per_step,),
+                         sumo_args=("--time-to-teleport", "10", "--device.battery.probability",
+                                    "1", "--battery-output", str(battery),
+                                    "--battery-output.precision", "8")))
+    end = [l for l in res.sumo_log.splitlines() if "'stuck' ends teleporting" in l]
+    assert len(end) == 1
+    t_end = float(end[0].rsplit("time=", 1)[1].rstrip("."))
+    sumo = {(v.get("id"), float(ts.get("time"))): (float(v.get("energyConsumed")),
+                                                    float(v.get("speed")))
+            for ts in ET.parse(battery).getroot() for v in ts}
+    wh, speed = sumo[("stuck", t_end)]
+    assert speed > 15.0 and wh > 0  # put back at speed, charged the auxiliaries (200 W)
+    assert wh == pytest.approx(200.0 / 3600.0, abs=5.1e-9)
+    ours = {}
+    for vid in ("blocker", "stuck"):
+        times = sorted(t for v, t in steps if v == vid)
+        ours.update({(vid, t): steps[(vid, t)] - steps.get((vid, p), 0.0)
+                     for p, t in zip([None] + times[:-1], times)})
+    assert ours[("stuck", t_end)] == pytest.approx(wh, abs=5.1e-9)
+    for key, (e, _) in sumo.items():
+        assert ours.get(key, 0.0) == pytest.approx(e, abs=5.1e-9), key
 
 
 def test_removed_and_arrived_vehicles_keep_their_totals(tmp_path):

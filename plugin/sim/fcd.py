@@ -26,9 +26,10 @@ Parquet: SUMO writes FCD as Parquet when the file name ends in ``.parquet``
 writes it straight into arrays, without pandas; :func:`read_fcd` gives a frame.
 
 Which rows count, as in the listener: a vehicle's first row (its insertion step) is
-not charged; nor is a row after a gap in its rows (it was teleporting) or a row whose
-position jumped farther than its speed allows (a teleport that began and ended within
-one step, as SUMO does for short jumps); both count as a teleport. A vehicle arrives in
+not charged; a row after a gap in its rows (it was teleporting) or a row whose position
+jumped farther than its speed allows (a teleport that began and ended within one step,
+as SUMO does for short jumps) counts as a teleport and is charged at rest where the
+vehicle is put back, as SUMO's battery device charges the step a teleport ends in. A vehicle arrives in
 the step after its last row; one still present in the FCD's last time step (SUMO writes
 that step even when it is empty) is ``running``.
 """
@@ -596,6 +597,14 @@ def replay(data, lanes, vtype_params, *, dt_s: float | None = None,
         if t_to[j] > t_from[j]:
             tp, ts = t_rows[t_from[j]:t_to[j]], t_slots[t_from[j]:t_to[j]]
             np.add.at(book.table.teleports, ts, 1)
+            # the step the teleport ends in is charged at rest where the vehicle is put
+            # back, as the listener and SUMO's battery device charge it (not the jump:
+            # its climb is not followed)
+            book.lost(ts)
+            rest = np.zeros(len(ts))
+            book.account(t, ts, book.gather(ts), rest, rest, lane_code[tp], pos[tp],
+                         angle_deg=None if angle is None else angle[tp],
+                         slope_deg=None if slope is None else slope[tp])
             # back on the road: the next step's climb starts here (as in the listener)
             book.seen_at(ts, lane_code[tp], pos[tp])
         a, b = c_from[j], c_to[j]

@@ -33,8 +33,10 @@ Which steps count (the same rules as SUMO's battery device, MODEL-NOTES "SUMO fa
 - a vehicle's insertion step is not charged: it appears with its departure speed;
 - the step in which it arrives is not seen (it has left the network when the step
   ends), just as SUMO's ``--battery-output`` has no row for it;
-- while teleporting, and in the step in which the teleport ends, the vehicle is not
-  driving: the jump is not counted in its distance or energy; the teleport is counted.
+- while teleporting the vehicle is not driving: the jump is not counted in its distance
+  or energy; the teleport is counted. The step in which the teleport ends is charged as
+  SUMO's battery device charges it: at rest, without acceleration, where the vehicle is
+  put back (:meth:`RoadLoadListener._charge_teleport_end`).
 """
 
 from __future__ import annotations
@@ -570,9 +572,9 @@ class RoadLoadListener(EnergyBook):
             self._cs.remove(tele)
         if self._cs.n:
             self._compute(time_s)
-        if ev.teleport_end:  # back on the road: computed from the next step on
+        if ev.teleport_end:  # back on the road: charged now, computed from the next step on
             back = [v for v in ev.teleport_end if v in self._slot_of and v not in self._cs.pos]
-            self._join(back, self.reader.speeds(back))
+            self._join(back, self._charge_teleport_end(back, time_s))
         if ev.departed:
             slot_of = self._slot_of
             ids = [v for v in ev.departed if v not in slot_of]
@@ -585,6 +587,23 @@ class RoadLoadListener(EnergyBook):
         for hook in self.hooks:
             hook(self, time_s)
         return True
+
+    def _charge_teleport_end(self, ids, time_s: float) -> np.ndarray:
+        """Charge the step in which a teleport ends as SUMO's battery device charges it:
+        at rest and without acceleration, where the vehicle is put back (SUMO's
+        ``--battery-output`` has the auxiliaries alone there with the Energy model, also
+        for a vehicle put back at 19.4 m/s; on the city 227 such steps, 6.4 Wh, issue 27);
+        the jump itself is neither distance nor energy. Returns the speeds the vehicles
+        are put back with. [m/s]"""
+        if not ids:
+            return np.zeros(0)
+        st = self.reader.read(ids, pos=True, lanes=True)
+        slots = np.array([self._slot_of[v] for v in ids], dtype=np.int64)
+        rest = np.zeros(len(ids))
+        self.account(time_s, slots, self._type_arrays.take(self.slot_types[slots]), rest,
+                     rest, self.lane_codes(st.lane_ids), st.pos_m, angle_deg=st.angle_deg,
+                     slope_deg=st.slope_deg, flat_road=not self._need_pos)
+        return st.speed_mps
 
     def _compute(self, time_s: float) -> None:
         cs = self._cs
