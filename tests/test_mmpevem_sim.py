@@ -13,6 +13,8 @@ hill starts); those vehicles are compared on their counts of such steps, the oth
 their energy.
 """
 
+import json
+
 import numpy as np
 import pytest
 
@@ -42,11 +44,15 @@ def runs(tmp_path_factory):
     meta, totals = book.vehicle_totals()
     ours = vehicle_frame(meta, totals, book.edge_ids, res.end_time_s,
                          book.mmpevem_vtypes).set_index("vehicle_id")
-    return types, ours, ms.sumo_totals(ms.read_battery(d / "battery.xml")), ms.arrived_ids(d)
+    from roadload.cli.run import write_run_reports
+
+    summary = json.loads((write_run_reports(res, d / "out") / "summary.json").read_text())
+    return (types, ours, ms.sumo_totals(ms.read_battery(d / "battery.xml")), ms.arrived_ids(d),
+            summary)
 
 
 def comparison(runs):
-    types, ours, sumo, arrived = runs
+    types, ours, sumo, arrived = runs[:4]
     done = ours[(ours["status"] == "arrived") & ours.index.isin(list(arrived))
                 & (ours["distance_m"] > 200.0)]
     clean = done[done["sumo_nan_steps"] == 0]
@@ -56,7 +62,7 @@ def comparison(runs):
 
 
 def test_every_vehicle_has_the_drivetrain_and_the_run_is_the_reference_run(runs):
-    types, ours, sumo, arrived = runs
+    types, ours, sumo, arrived = runs[:4]
     assert set(ours["vtype"]) == {"VW_ID3", "Citroen_e-C4"}
     assert ours["motor_loss_wh"].notna().all() and (ours["motor_loss_wh"] > 0).all()
     # the same traffic: the same vehicles arrived in both runs
@@ -73,7 +79,7 @@ def test_per_vehicle_p95_within_0_3_whpkm(runs):
 
 
 def test_fleet_within_0_1_percent(runs):
-    types, ours, sumo, arrived = runs
+    types, ours, sumo, arrived = runs[:4]
     done, clean, diff = comparison(runs)
     s = sum(sumo[v][0] for v in clean.index)
     o = float(clean["battery_wh"].sum())
@@ -82,7 +88,7 @@ def test_fleet_within_0_1_percent(runs):
 
 
 def test_the_steps_at_which_sumo_returns_nan_are_counted(runs):
-    types, ours, sumo, arrived = runs
+    types, ours, sumo, arrived = runs[:4]
     done, clean, diff = comparison(runs)
     nan_sumo = np.array([sumo[v][1] for v in done.index])
     assert (nan_sumo > 0).sum() >= 3  # the ë-C4's hill starts
@@ -109,6 +115,27 @@ def test_sumo_compat_energy_flow_adds_up(runs):
     np.testing.assert_allclose(ours["battery_wh"], energy_flow(ours), rtol=0, atol=1e-3)
     parts = ours["roll_wh"] + ours["grade_wh"] + ours["aero_wh"] + ours["inertia_wh"]
     np.testing.assert_allclose(parts, ours["wheel_wh"], rtol=1e-9, atol=1e-9)
+
+
+def test_sumo_compat_summary_names_the_mmpevem_road_load(runs):
+    """summary.json's settings are the Energy model's (ρ 1.2041); the MMPEVEM vehicles'
+    road load has SUMO's MMPEVEM constants (HelpersMMPEVEM.cpp: RHO_AIR = 1.204, and
+    GRAVITY), which its drivetrain block says (issue 27)."""
+    summary = runs[4]
+    assert summary["settings"]["air_density_kgpm3"] == 1.2041
+    d = summary["drivetrain"]
+    assert d["road_load"].startswith("SUMO's MMPEVEM")
+    assert d["air_density_kgpm3"] == 1.204 and d["g_mps2"] == 9.80665
+    assert d["energy_identity"].startswith("battery_wh = wheel_wh + gear_loss_wh")
+
+
+def test_sumo_compat_help_names_both_models(capsys):
+    from roadload.cli.main import main
+
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "Energy model" in text and "MMPEVEM road load (ρ 1.204" in text
 
 
 @pytest.fixture(scope="module")
@@ -152,6 +179,7 @@ def test_default_mode_energy_flow_adds_up(default_run):
 def test_default_mode_reports_carry_the_drivetrain(default_run):
     vehicles, routes, summary, traces = default_run
     d = summary["drivetrain"]
+    assert d["road_load"].startswith("roadload") and d["air_density_kgpm3"] == 1.2041
     assert d["vehicles"] == len(vehicles)
     assert d["motor_loss_wh_total"] == pytest.approx(vehicles["motor_loss_wh"].sum())
     assert d["torque_limit_steps_total"] == vehicles["torque_limit_steps"].sum() > 0

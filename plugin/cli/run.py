@@ -46,9 +46,11 @@ def add_model_arguments(parser) -> None:
     """Options shared by ``run`` and ``fcd``: physics settings, wind, air, vTypes."""
     g = parser.add_argument_group("model")
     g.add_argument("--sumo-compat", action="store_true",
-                   help="configure the model like SUMO 1.28's Energy model (g 9.80665, no "
-                        "cos θ on rolling, SUMO's integration rule, no surfaces, no wind; "
-                        "use with --grade-source sumo for SUMO's own slope)")
+                   help="configure the model like SUMO 1.28's battery device: its Energy "
+                        "model (g 9.80665, ρ 1.2041, no cos θ on rolling, SUMO's "
+                        "integration rule, no surfaces, no wind) and, for MMPEVEM vTypes, "
+                        "its MMPEVEM road load (ρ 1.204, the step's mean speed); use with "
+                        "--grade-source sumo for SUMO's own slope")
     g.add_argument("--rule", choices=("midpoint", "sumo"), default=None,
                    help="step integration rule (default: midpoint; sumo with --sumo-compat)")
     g.add_argument("--grade-source", choices=("lanes", "sumo"), default="lanes",
@@ -192,6 +194,10 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
         grade_source=book.grade_source,
         lane_index_has_elevation=bool(book.lanes.has_elevation),
         traced=sorted(book.trace_ids), **info)
+    if "drivetrain" in summary:  # the MMPEVEM vehicles' road load: its ρ and g
+        from roadload.physics.drivetrain import road_load_summary
+
+        summary["drivetrain"].update(road_load_summary(s))
     return reports.write_reports(out, vehicles=vehicles, edges=edges, summary=summary,
                                  traces=traces, begin_s=0.0, end_s=end_time_s + book.dt_s,
                                  text_files=text_files, figure_writer=writer, routing=routing)

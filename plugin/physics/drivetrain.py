@@ -609,6 +609,24 @@ def wheel_input(v_eval_mps, wheel_j, total_n, dt_s):
     return moving * (wheel_j / (dt_s * safe)) + (1.0 - moving) * total_n, v_eval_mps
 
 
+def road_load_summary(settings) -> dict:
+    """What the MMPEVEM vehicles' road load was in a run with ``settings``
+    (``summary.json``'s ``drivetrain`` block): with SUMO's rule (``--sumo-compat``)
+    SUMO's MMPEVEM road load (:func:`sumo_traction`: its own ρ = 1.204 kg/m³ and
+    g = 9.80665 m/s², not the Energy model's ρ = 1.2041), else this project's, with the
+    settings' ρ and g. Names the identity the report's columns satisfy in both."""
+    if settings.rule == "sumo":
+        out = {"road_load": "SUMO's MMPEVEM (HelpersMMPEVEM.cpp)",
+               "air_density_kgpm3": RHO_AIR_KGPM3, "g_mps2": GRAVITY_MPS2}
+    else:
+        out = {"road_load": "roadload (the settings')",
+               "air_density_kgpm3": settings.air_density_kgpm3, "g_mps2": settings.g_mps2}
+    out["energy_identity"] = ("battery_wh = wheel_wh + gear_loss_wh + friction_brake_wh"
+                              " - traction_deficit_wh + motor_loss_wh + aux_wh"
+                              " + battery_loss_wh")
+    return out
+
+
 def map_rows(drivetrains) -> tuple[list[int], MapStack]:
     """Each drivetrain's row in one :class:`MapStack` of the distinct loss maps (None
     entries, vTypes without a drivetrain, get row 0; the stack holds SUMO's default
