@@ -238,6 +238,32 @@ def test_traci_gives_the_same_numbers_as_libsumo(tmp_path):
         assert_allclose(b[k]["distance_m"], a[k]["distance_m"], rtol=1e-12)
 
 
+def test_traci_and_libsumo_on_hilltown_differ_only_by_the_lane_tracking():
+    """Over traci the listener reads every lane every step; over libsumo it tracks the
+    lanes (lane_reads="on-change") and sees a sideways lane change only at its next lane
+    read. On hilltown's curved two-lane edges the lanes differ in length, so a vehicle
+    on the neighbouring lane is looked up at another point: 39 of 125 vehicles differ,
+    by up to 2.9e-5 of their energy (issue 27, docs/plugin.md "Lanes read on change").
+    With lane_reads="always" libsumo gives traci's numbers to the last bit."""
+    from sumo_builders import HILLTOWN_TEST
+
+    def energies(**kw):
+        meta, tot = run(RunOptions(config=HILLTOWN_TEST, end_s=200, **kw)).listener.vehicle_totals()
+        return {m["vehicle_id"]: (tot["battery_j"][i], tot["distance_m"][i])
+                for i, m in enumerate(meta)}
+
+    traci = energies(backend="traci")
+    always = energies(lane_reads="always")
+    tracked = energies()
+    assert always.keys() == traci.keys() == tracked.keys()
+    assert always == traci
+    rel = np.array([abs(tracked[k][0] - traci[k][0]) / abs(traci[k][0]) for k in traci])
+    assert 0 < (rel > 0).sum() < len(rel) // 2
+    assert rel.max() < 5e-5
+    # the distances are the same: only the road under the vehicle differs
+    assert all(tracked[k][1] == pytest.approx(traci[k][1], rel=1e-12) for k in traci)
+
+
 @pytest.mark.parametrize("backend", ["libsumo", "traci"])
 def test_acceleration_from_the_speeds_equals_sumos(tmp_path, backend):
     cfg = hill_scenario(tmp_path, n_cars=4)
