@@ -27,13 +27,17 @@ its origin and destination edges, so read energies from ``energy_wh``, not from
 
 from __future__ import annotations
 
+import logging
 import math
 from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
 
+from roadload.errors import UserError
 from roadload.physics.battery import J_PER_WH
+
+log = logging.getLogger(__name__)
 
 #: The edgeData attribute to route on (duarouter's ``--weight-attribute``).
 ROUTING_ATTRIBUTE = "routing_wh"
@@ -98,7 +102,11 @@ def routing_weights(graph, vtype: str, params, attrs: dict, *, edge_ids, edges,
     from roadload.routing import router as routing
 
     vclass = attrs.get("vClass", "passenger")
-    speed = speed_kwargs(attrs, f"vType '{vtype}'")
+    try:
+        speed = speed_kwargs(attrs, f"vType '{vtype}'")
+    except UserError as exc:  # (after the run: its reports are still written)
+        log.warning("%s; routing_wh cruises at the speed limits", exc)
+        speed = {}
     static = routing.static_costs(graph, params, settings, stops=stops or routing.StopModel(),
                                   wind_speed_mps=wind_speed_mps, wind_from_deg=wind_from_deg,
                                   **speed)
