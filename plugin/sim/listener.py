@@ -593,8 +593,10 @@ class RoadLoadListener(EnergyBook):
         at rest and without acceleration, where the vehicle is put back (SUMO's
         ``--battery-output`` has the auxiliaries alone there with the Energy model, also
         for a vehicle put back at 19.4 m/s; on the city 227 such steps, 6.4 Wh, issue 27);
-        the jump itself is neither distance nor energy. Returns the speeds the vehicles
-        are put back with. [m/s]"""
+        the jump itself is neither distance nor energy. (SUMO charges what it charged in
+        the vehicle's last step before the teleport: the same with the Energy model, at
+        rest; with MMPEVEM the holding loss on the old slope, which this does not repeat:
+        docs/plugin.md.) Returns the speeds the vehicles are put back with. [m/s]"""
         if not ids:
             return np.zeros(0)
         st = self.reader.read(ids, pos=True, lanes=True)
