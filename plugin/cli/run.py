@@ -45,9 +45,11 @@ def add_model_arguments(parser) -> None:
     """Options shared by ``run`` and ``fcd``: physics settings, wind, air, vTypes."""
     g = parser.add_argument_group("model")
     g.add_argument("--sumo-compat", action="store_true",
-                   help="configure the model like SUMO 1.28's Energy model (g 9.80665, no "
-                        "cos θ on rolling, SUMO's integration rule, no surfaces, no wind; "
-                        "use with --grade-source sumo for SUMO's own slope)")
+                   help="configure the model like SUMO 1.28's battery device: its Energy "
+                        "model (g 9.80665, ρ 1.2041, no cos θ on rolling, SUMO's "
+                        "integration rule, no surfaces, no wind) and, for MMPEVEM vTypes, "
+                        "its MMPEVEM road load (ρ 1.204, the step's mean speed); use with "
+                        "--grade-source sumo for SUMO's own slope")
     g.add_argument("--rule", choices=("midpoint", "sumo"), default=None,
                    help="step integration rule (default: midpoint; sumo with --sumo-compat)")
     g.add_argument("--grade-source", choices=("lanes", "sumo"), default="lanes",
@@ -165,6 +167,9 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
     vehicles = reports.vehicle_table(meta, totals, book.edge_ids, end_time_s,
                                      book.mmpevem_vtypes)
     edges = reports.edge_table(book.edges, book.edge_ids)
+    routing = edgedata_routing(book, meta, extra.get("net_file"))
+    if routing is not None:
+        extra["edgedata"] = routing.summary()
     traces = reports.trace_frame(book.traces()) if book.trace_ids else None
     s = book.settings
     info = {}
@@ -185,9 +190,29 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
         grade_source=book.grade_source,
         lane_index_has_elevation=bool(book.lanes.has_elevation),
         traced=sorted(book.trace_ids), **info)
+    if "drivetrain" in summary:  # the MMPEVEM vehicles' road load: its ρ and g
+        from roadload.physics.drivetrain import road_load_summary
+
+        summary["drivetrain"].update(road_load_summary(s))
     return reports.write_reports(out, vehicles=vehicles, edges=edges, summary=summary,
-                                 traces=traces, begin_s=0.0, end_s=end_time_s,
-                                 text_files=text_files, figure_writer=writer)
+                                 traces=traces, begin_s=0.0, end_s=end_time_s + book.dt_s,
+                                 text_files=text_files, figure_writer=writer, routing=routing)
+
+
+def edgedata_routing(book, meta, net_file):
+    """``routing_wh`` of edgedata.xml (:mod:`roadload.io.edgedata`) for the vType with
+    the most vehicles; None without vehicles or network."""
+    from roadload.io import edgedata
+    from roadload.io.net import road_graph
+
+    vtype = edgedata.reference_vtype(m["vtype"] for m in meta)
+    if vtype is None or not net_file:
+        return None
+    (params, _), attrs = book.vtype(vtype)
+    return edgedata.routing_weights(
+        road_graph(net_file), vtype, params, attrs, edge_ids=book.edge_ids, edges=book.edges,
+        settings=book.settings, wind_speed_mps=book.wind_speed_mps,
+        wind_from_deg=book.wind_from_deg)
 
 
 def print_summary(summary: dict, path: Path) -> None:

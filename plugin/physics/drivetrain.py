@@ -576,6 +576,26 @@ def sumo_traction(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radi
     return force, v_mean
 
 
+def sumo_traction_parts(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radius_m,
+                        moment_of_inertia_kgm2, roll_coefficient, drag_coefficient,
+                        front_area_m2):
+    """:func:`sumo_traction`'s force in its parts, for the report's split of the wheel
+    energy (the parts times v̄·Δt add up to F·v̄·Δt, the wheel energy the drivetrain is
+    fed): inertia m·a·e_i, grade m·g·sin α, rolling m·g·cos α·c_rr (0 at a mean speed
+    ≤ 1e-6) and drag ½ρ c_d A v̄², with the same operations, so that
+    ((inertia + grade) + rolling) + drag is :func:`sumo_traction`'s F bit for bit.
+    Scalars or arrays alike (compiled by :mod:`roadload.physics.kernel`).
+
+    [m/s], [m/s²], [-], [-], [s], [kg], [m], [kg·m²], [-], [-], [m²]
+    -> (inertia [N], grade [N], rolling [N], drag [N], v̄ [m/s])."""
+    e_i = 1.0 + moment_of_inertia_kgm2 / (mass_kg * wheel_radius_m * wheel_radius_m)
+    v_mean = v_end - 0.5 * a_step * dt_s
+    rolling = (mass_kg * GRAVITY_MPS2 * cos_alpha * roll_coefficient) * (
+        1.0 * (np.abs(v_mean) > EPS))
+    return (mass_kg * a_step * e_i, mass_kg * GRAVITY_MPS2 * sin_alpha, rolling,
+            0.5 * drag_coefficient * front_area_m2 * RHO_AIR_KGPM3 * v_mean * v_mean, v_mean)
+
+
 def wheel_input(v_eval_mps, wheel_j, total_n, dt_s):
     """What this project's road load hands the drivetrain in a step (default mode): the
     wheel force F = E_wheel/(Δt·v̄) at the step's evaluation speed v̄, so that F·v̄·Δt is
@@ -587,6 +607,24 @@ def wheel_input(v_eval_mps, wheel_j, total_n, dt_s):
     moving = 1.0 * (v_eval_mps > 0.0)
     safe = v_eval_mps + (1.0 - moving)
     return moving * (wheel_j / (dt_s * safe)) + (1.0 - moving) * total_n, v_eval_mps
+
+
+def road_load_summary(settings) -> dict:
+    """What the MMPEVEM vehicles' road load was in a run with ``settings``
+    (``summary.json``'s ``drivetrain`` block): with SUMO's rule (``--sumo-compat``)
+    SUMO's MMPEVEM road load (:func:`sumo_traction`: its own ρ = 1.204 kg/m³ and
+    g = 9.80665 m/s², not the Energy model's ρ = 1.2041), else this project's, with the
+    settings' ρ and g. Names the identity the report's columns satisfy in both."""
+    if settings.rule == "sumo":
+        out = {"road_load": "SUMO's MMPEVEM (HelpersMMPEVEM.cpp)",
+               "air_density_kgpm3": RHO_AIR_KGPM3, "g_mps2": GRAVITY_MPS2}
+    else:
+        out = {"road_load": "roadload (the settings')",
+               "air_density_kgpm3": settings.air_density_kgpm3, "g_mps2": settings.g_mps2}
+    out["energy_identity"] = ("battery_wh = wheel_wh + gear_loss_wh + friction_brake_wh"
+                              " - traction_deficit_wh + motor_loss_wh + aux_wh"
+                              " + battery_loss_wh")
+    return out
 
 
 def map_rows(drivetrains) -> tuple[list[int], MapStack]:
