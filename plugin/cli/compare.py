@@ -16,6 +16,9 @@ import sys
 
 log = logging.getLogger(__name__)
 
+#: Options after ``--`` go to SUMO, in every run (roadload.cli.main).
+SUMO_OPTIONS = True
+
 
 def add_arguments(parser) -> None:
     from roadload.compare.engine import DEMAND_LEVELS, STRATEGIES
@@ -68,7 +71,8 @@ def options_from(args):
         jobs=args.jobs, scheduler=args.scheduler, seed=args.seed, od_file=args.od, end_s=args.end,
         max_end_s=args.max_end,
         adaptation_interval_s=args.adaptation_interval, adaptation_weight=args.adaptation_weight,
-        adaptation_steps=args.adaptation_steps, backend=args.backend)
+        adaptation_steps=args.adaptation_steps, backend=args.backend,
+        sumo_args=tuple(getattr(args, "sumo_args", ())))
 
 
 def main(options) -> int:

@@ -6,6 +6,7 @@ Examples::
     roadload run my.sumocfg --out out/ --end 3600 --seed 7
     roadload run hilltown --trace ev_0,ev_1 --wind-speed-mps 5 --wind-from-deg 270
     roadload run test.sumocfg --sumo-compat      # configured like SUMO's Energy model
+    roadload run my.sumocfg -- --time-to-teleport 100 --step-length 0.5   # SUMO's options
 """
 
 from __future__ import annotations
@@ -18,8 +19,12 @@ from pathlib import Path
 from roadload.physics.constants import DEFAULT_SETTINGS
 from roadload.errors import UserError
 from roadload.io.outputs import check_destination
+from roadload.io.sumo_tools import check_sumo_options
 
 log = logging.getLogger(__name__)
+
+#: Options after ``--`` go to SUMO (roadload.cli.main).
+SUMO_OPTIONS = True
 
 
 def add_arguments(parser) -> None:
@@ -124,12 +129,13 @@ def main(options) -> int:
         trace.append(fig_vehicle)
     if options.end is not None and not options.end > 0:
         raise UserError(f"--end must be positive, got {options.end}")
+    check_sumo_options(getattr(options, "sumo_args", ()))
     ropts = RunOptions(config=cfg, end_s=options.end, seed=options.seed, settings=settings,
                        wind_speed_mps=options.wind_speed_mps,
                        wind_from_deg=options.wind_from_deg, grade_source=options.grade_source,
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
-                       backend=options.backend)
+                       backend=options.backend, sumo_args=getattr(options, "sumo_args", ()))
     # the report modules load on the other core while SUMO steps (pandas for the traces,
     # matplotlib for the figures); an error of the run waits for them too (no thread
     # left importing while the process exits)

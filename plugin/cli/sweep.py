@@ -17,6 +17,9 @@ from roadload.errors import UserError
 
 log = logging.getLogger(__name__)
 
+#: Options after ``--`` go to SUMO, in every run (roadload.cli.main).
+SUMO_OPTIONS = True
+
 
 def add_arguments(parser) -> None:
     from roadload.study.engine import add_engine_arguments
@@ -38,7 +41,7 @@ def main(options) -> int:
         raise UserError(f"--jobs must be at least 1, got {options.jobs}")
     path = Path(options.spec)
     out = check_out(options.out or Path("sweep-out") / path.stem)  # before anything runs
-    sweep = spec_mod.load(path)
+    sweep = spec_mod.load(path, getattr(options, "sumo_args", ()))
     log.info("%d runs (%s)", len(sweep.runs),
              " x ".join(f"{len(v)} {a}" for a, v in sweep.axes.items()) or "no axes")
     result = run_sweep(sweep, out, jobs=options.jobs, scheduler=options.scheduler,

@@ -44,6 +44,7 @@ import numpy as np
 from roadload.compare.fleet import FLEET_PREFIX, STRATEGIES, FleetController, speed_kwargs
 from roadload.compare.od import ODPair, od_file_for, read_od_pairs
 from roadload.errors import UserError
+from roadload.io.sumo_tools import check_sumo_options
 from roadload.physics.battery import J_PER_WH
 
 log = logging.getLogger(__name__)
@@ -99,6 +100,7 @@ class CompareOptions:
     backend: str = "libsumo"
     progress: bool | None = None     # None: only on a terminal
     scheduler: str | None = None     # a Dask scheduler's address (None: a local cluster)
+    sumo_args: tuple = ()            # SUMO's own options, for every run (checked by plan)
 
 
 @dataclass(frozen=True)
@@ -120,6 +122,7 @@ class RunTask:
     adaptation_steps: int
     stop_model: object
     backend: str
+    sumo_args: tuple = ()            # SUMO's own options (after roadload's)
 
 
 @dataclass
@@ -163,6 +166,7 @@ def plan(options: CompareOptions) -> Plan:
     if options.end_s is not None and not options.end_s > 0:
         raise UserError(f"--end must be positive, got {options.end_s}")
     config = resolve_scenario(None if options.config is None else str(options.config)).resolve()
+    check_sumo_options(options.sumo_args, own=_own_sumo_options(options))
     files = read_sumocfg(config)
     end_s = options.end_s if options.end_s is not None else files.end_s
     if options.max_end_s is not None:
@@ -224,11 +228,21 @@ def plan(options: CompareOptions) -> Plan:
                                      str(demand_file(config, demand)) if demand else "", r,
                                      options.seed + r, s, tuple(pairs), end_s, max_end_s,
                                      options.adaptation_interval_s, options.adaptation_weight,
-                                     options.adaptation_steps, stops, options.backend))
+                                     options.adaptation_steps, stops, options.backend,
+                                     tuple(options.sumo_args)))
     # smoother settings are checked here too, before anything runs
     routing.CostSmoother(np.zeros(1), options.adaptation_interval_s, options.adaptation_weight,
                          options.adaptation_steps)
     return Plan(options, config, files.net_file, pairs, levels, tasks)
+
+
+def _own_sumo_options(options: CompareOptions) -> dict:
+    """The SUMO options that compare sets itself in every run (refused after ``--``)."""
+    own = {"seed": "roadload compare gives each replication its own seed (its --seed)",
+           "end": "roadload compare ends the runs itself (its --end and --max-end)"}
+    if options.demands:
+        own["route-files"] = "roadload compare takes the route files of --demand"
+    return own
 
 
 def _num(x: float) -> str:
@@ -253,7 +267,7 @@ def _run_task(task: RunTask) -> dict:
     graph = road_graph(files.net_file)
     catalog = VTypeCatalog(files.route_files + files.additional_files)
     controller = FleetController(task, graph, catalog)
-    sumo_args = ["--route-files", task.route_file] if task.route_file else []
+    sumo_args = (["--route-files", task.route_file] if task.route_file else []) + list(task.sumo_args)
     with tempfile.TemporaryDirectory(prefix="roadload-compare-") as tmp:
         result = run(RunOptions(config=task.config, end_s=task.end_s, seed=task.seed,
                                 sumo_args=tuple(sumo_args), progress=False,

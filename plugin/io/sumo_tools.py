@@ -61,3 +61,76 @@ def proj_data_env(env: dict | None = None) -> dict:
     if "PROJ_LIB" not in env and (proj / "proj.db").is_file():
         env["PROJ_LIB"] = str(proj)
     return env
+
+
+def _first_error(text: str) -> str:
+    """SUMO's first error message of ``text`` (stderr) on one line, with its continuation
+    lines; SUMO's closing "Could not parse ..." and "Quitting" lines left out."""
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("Error:"):
+            parts = [line[len("Error:"):].strip()]
+            for more in lines[i + 1:]:
+                if not more[:1].isspace() or not more.strip():
+                    break
+                parts.append(more.strip())
+            return " ".join(parts)
+    return " ".join(text.split()) or "(no message)"
+
+
+#: SUMO options that every command sets itself (see :func:`check_sumo_options`).
+OWN_OPTIONS = {"log": "roadload keeps SUMO's messages itself (the report's sumo.log)",
+               "save-configuration": "the options are for a simulation"}
+
+
+def check_sumo_options(args, *, own: dict | None = None) -> dict:
+    """Have SUMO check the options a user gave after ``--``; return them as SUMO read them.
+
+    ``sumo ARGS --save-configuration FILE`` parses the options (their names, synonyms
+    and abbreviations, numbers and switches) as SUMO's own command line does and writes
+    the ones set, by their full names, without loading anything. Values SUMO reads only
+    when it loads (times, file names) are checked when the simulation starts.
+
+    Parameters
+    ----------
+    args : sequence of str
+        The options, e.g. ``["--time-to-teleport", "100"]``.
+    own : dict, optional
+        SUMO option name (its full name, e.g. ``"seed"``) -> why the command sets it
+        itself; such an option is refused.
+
+    Returns
+    -------
+    dict
+        Option name -> value, as SUMO saved them.
+
+    Raises
+    ------
+    UserError
+        SUMO's message on one line, or the reason an option is the command's own.
+    """
+    import subprocess
+    import tempfile
+    import xml.etree.ElementTree as ET
+
+    args = [str(a) for a in args]
+    if not args:
+        return {}
+    for a in args:
+        if a in ("-c", "--configuration-file") or a.startswith("--configuration-file="):
+            raise UserError(f"{a} after '--': the configuration is the command's own "
+                            "argument (the scenario or .sumocfg)")
+    own = {**OWN_OPTIONS, **(own or {})}
+    with tempfile.TemporaryDirectory(prefix="roadload-options-") as tmp:
+        saved = Path(tmp) / "options.sumocfg"
+        p = subprocess.run([binary("sumo"), *args, "--save-configuration", str(saved)],
+                           capture_output=True, text=True, stdin=subprocess.DEVNULL)
+        if p.returncode != 0 or not saved.is_file():
+            raise UserError(f"SUMO refuses the options after '--': "
+                            f"{_first_error(p.stderr + p.stdout)}")
+        values = {el.tag: el.get("value") for el in ET.parse(saved).getroot().iter()
+                  if el.get("value") is not None}
+    for name, why in own.items():
+        if name in values:
+            raise UserError(f"--{name} after '--': {why}")
+    return values

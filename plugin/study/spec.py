@@ -83,6 +83,7 @@ class Run:
     vtype_changes: tuple              # ((key, value), ...)
     settings: tuple                   # ((key, value), ...) [settings]
     routes: tuple                     # route files (absolute) replacing the config's; () none
+    sumo_args: tuple = ()             # SUMO's own options (``roadload sweep SPEC -- ...``)
 
     @property
     def values(self) -> dict:
@@ -106,8 +107,11 @@ class Sweep:
 
 
 # ------------------------------------------------------------------ reading
-def load(path) -> Sweep:
-    """Read and check a spec file and expand it into its runs; nothing is simulated."""
+def load(path, sumo_args=()) -> Sweep:
+    """Read and check a spec file and expand it into its runs; nothing is simulated.
+
+    ``sumo_args``: SUMO's own options for every run (checked by SUMO here; part of each
+    run's key, so a sweep with other SUMO options is another sweep)."""
     path = Path(path)
     if not path.is_file():
         raise UserError(f"sweep spec not found: {path}")
@@ -117,7 +121,34 @@ def load(path) -> Sweep:
         raise UserError(f"not valid TOML: {exc}", where=str(path)) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise UserError(f"cannot read the spec: {exc}", where=str(path)) from None
-    return from_dict(doc, path)
+    return with_sumo_args(from_dict(doc, path), sumo_args)
+
+
+def with_sumo_args(sweep: Sweep, sumo_args) -> Sweep:
+    """The sweep with SUMO's own options in every run, checked by SUMO first: an option
+    that the spec sets itself (``seeds``, ``end``, ``demand.routes``) is refused."""
+    from dataclasses import replace
+
+    from roadload.io.sumo_tools import check_sumo_options
+
+    sumo_args = tuple(str(a) for a in sumo_args)
+    if not sumo_args:
+        return sweep
+    own = {}
+    if any(r.seed is not None for r in sweep.runs):
+        own["seed"] = "the spec's seeds set it"
+    if any(r.end_s is not None for r in sweep.runs):
+        own["end"] = "the spec's end sets it"
+    if any(r.routes for r in sweep.runs):
+        own["route-files"] = "the spec's demand.routes set them"
+    check_sumo_options(sumo_args, own=own)
+    sweep.runs = [replace(r, sumo_args=sumo_args, key=_key(r.key, sumo_args)) for r in sweep.runs]
+    return sweep
+
+
+def _key(key: str, sumo_args: tuple) -> str:
+    """A run's key with SUMO's options (a run without them keeps its key)."""
+    return hashlib.sha256(json.dumps([key, list(sumo_args)]).encode()).hexdigest()[:20]
 
 
 def _fail(path: Path, key: str, message: str):

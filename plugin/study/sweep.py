@@ -118,7 +118,7 @@ def simulate(run: Run) -> dict:
                 wind_from_deg=float(s.get("wind_from_deg", 0.0)),
                 grade_source=s.get("grade_source", "lanes"),
                 surfaces=bool(s.get("surfaces", True)) and not s.get("sumo_compat", False),
-                progress=False, log_path=Path(tmp) / "sumo.log"))
+                progress=False, log_path=Path(tmp) / "sumo.log", sumo_args=run.sumo_args))
         except UserError as exc:
             # the run's own copies are gone with it: name the files they were made from
             text = str(exc)

@@ -1,0 +1,139 @@
+"""The command line as SUMO users know it (issue 27): SUMO's options after ``--``, the
+global flags anywhere, and SIGINT in a background job.
+
+Every test here runs ``roadload`` in a fresh process, as a user does.
+"""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from sumo_builders import HILLTOWN_TEST, cli, hill_scenario, routes_xml
+
+pytestmark = pytest.mark.sumo
+
+
+def one_line_error(r, *fragments):
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert lines[0].startswith("roadload: error: ")
+    for f in fragments:
+        assert f in lines[0], lines[0]
+
+
+# ------------------------------------------------------------------ SUMO's options after --
+def test_run_passes_sumo_options_through(tmp_path):
+    cfg = hill_scenario(tmp_path, n_cars=3)
+    info = tmp_path / "tripinfo.xml"
+    r = cli("-q", "run", cfg, "--out", tmp_path / "out", "--no-figures", "--json",
+            "--", "--time-to-teleport", "100", "--seed", "3", "--tripinfo-output", info)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["vehicles"] == 3
+    # SUMO wrote the output it was asked for: the option reached it
+    trips = ET.parse(info).getroot().findall("tripinfo")
+    assert sorted(t.get("id") for t in trips) == ["car0", "ev0", "ev1", "ev2"]
+
+
+def test_run_a_bad_sumo_option_is_sumo_s_message_on_one_line(tmp_path):
+    cfg = hill_scenario(tmp_path, n_cars=1)
+    out = tmp_path / "out"
+    r = cli("-q", "run", cfg, "--out", out, "--", "--time-to-teleprot", "100")
+    one_line_error(r, "time-to-teleprot")
+    assert not out.exists()
+    # a value SUMO reads only when it loads: its message when the simulation starts
+    r = cli("-q", "run", cfg, "--out", out, "--", "--time-to-teleport", "soon")
+    one_line_error(r, "SUMO", "soon")
+    assert not out.exists()
+
+
+def test_compare_and_sweep_check_sumo_options_before_any_run(tmp_path):
+    out = tmp_path / "cmp"
+    r = cli("-q", "compare", HILLTOWN_TEST, "--replications", "1", "--out", out,
+            "--", "--no-such-option", "1")
+    one_line_error(r, "no-such-option")
+    assert not out.exists()
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'scenario = "{HILLTOWN_TEST}"\nend = 20\n')
+    r = cli("-q", "sweep", spec, "--out", tmp_path / "sw", "--", "--no-such-option", "1")
+    one_line_error(r, "no-such-option")
+    assert not (tmp_path / "sw").exists()
+    # the seed of compare's replications is its own --seed
+    r = cli("-q", "compare", HILLTOWN_TEST, "--out", out, "--", "--seed", "3")
+    one_line_error(r, "--seed", "roadload compare")
+
+
+def test_a_command_without_sumo_refuses_sumo_options(tmp_path):
+    r = cli("cycle", "--", "--seed", "3")
+    one_line_error(r, "roadload cycle", "SUMO options")
+
+
+def test_sweep_passes_sumo_options_to_every_run(tmp_path):
+    cfg = hill_scenario(tmp_path, n_cars=2)
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'scenario = "{cfg}"\nseeds = [1, 2]\n')
+    out = tmp_path / "sw"
+    # --scale 0: SUMO loads no vehicle at all
+    r = cli("-q", "sweep", spec, "--out", out, "--no-figures", "--json", "--", "--scale", "0")
+    assert r.returncode == 0, r.stderr
+    import pandas as pd
+
+    runs = pd.read_csv(out / "runs.csv")
+    assert (runs["status"] == "ok").all() and (runs["vehicles"] == 0).all()
+    # the same sweep without the option is another sweep: its runs are not the stored ones
+    r = cli("-q", "sweep", spec, "--out", out, "--no-figures", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["stored_before"] == 0
+    assert (pd.read_csv(out / "runs.csv")["vehicles"] == 2).all()
+
+
+# ------------------------------------------------------------------ global flags
+def test_global_flags_work_after_the_sub_command(tmp_path):
+    cfg = hill_scenario(tmp_path, n_cars=1)
+    quiet = cli("run", cfg, "-q", "--out", tmp_path / "a", "--no-figures")
+    assert quiet.returncode == 0, quiet.stderr
+    assert quiet.stderr == ""
+    loud = cli("run", cfg, "--out", tmp_path / "b", "--no-figures", "--verbose")
+    assert loud.returncode == 0, loud.stderr
+    assert "DEBUG" in loud.stderr
+    # before the sub-command as before
+    before = cli("-q", "run", cfg, "--out", tmp_path / "c", "--no-figures")
+    assert before.returncode == 0 and before.stderr == ""
+
+
+# ------------------------------------------------------------------ SIGINT in the background
+def test_run_started_with_sigint_ignored_still_stops_cleanly_on_sigint(tmp_path):
+    """A background job of a non-interactive shell starts with SIGINT ignored (inherited
+    SIG_IGN); ``kill -INT`` stops ``roadload run`` all the same, with its partial report."""
+    routes = routes_xml(0).replace('    <vehicle id="car0" type="ice" route="r" depart="3"/>\n', "")
+    routes = routes.replace("</routes>", '    <flow id="f" type="ev" route="r" begin="0" '
+                            'end="1000000" period="4"/>\n</routes>')
+    steps = tmp_path / "steps.xml"
+    cfg = hill_scenario(tmp_path, routes=routes, extra_config=(
+        f'    <output>\n        <summary-output value="{steps}"/>\n    </output>\n'))
+    out = tmp_path / "out"
+    p = subprocess.Popen([sys.executable, "-m", "roadload.cli.main", "-q", "run", str(cfg),
+                          "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    deadline = time.monotonic() + 120
+    while not (steps.is_file() and "<step " in steps.read_text(errors="replace")):
+        assert p.poll() is None and time.monotonic() < deadline, "the run never started stepping"
+        time.sleep(0.1)
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    try:
+        stdout, stderr = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    assert p.returncode == 130, stderr
+    assert "PARTIAL" in stdout
+    assert json.loads((out / "summary.json").read_text())["status"] == "partial"
+    text = (out / "PARTIAL.txt").read_text()
+    assert "999999" not in text and "000000" not in text   # times for people
