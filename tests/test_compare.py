@@ -158,6 +158,56 @@ def test_same_seed_gives_a_byte_identical_report(two_reports):
 
 
 @pytest.mark.sumo
+def test_ctrl_c_keeps_the_finished_runs_and_the_same_command_resumes(two_reports, tmp_path):
+    """Ctrl-C after some runs: exit 130, a report marked partial over the finished runs
+    (paired only where every strategy ran), the runs kept in store/; the same command
+    again runs only the others and writes the very report of an uninterrupted call."""
+    import signal
+    import sys
+    import time
+
+    out = tmp_path / "cmp"
+    args = ["compare", str(TEST_CFG), "--strategies", "shortest,eco-static,eco-dynamic",
+            "--replications", "2", "--jobs", "2", "--demand", "medium", "--seed", "7",
+            "--out", str(out)]
+    p = subprocess.Popen([sys.executable, "-m", "roadload.cli.main", "-q", *args],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 300
+    while not list((out / "store").glob("*.parquet")):
+        assert p.poll() is None and time.monotonic() < deadline, p.stderr.read()
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    try:
+        _, stderr = p.communicate(timeout=120)
+    finally:
+        p.kill()
+    assert p.returncode == 130, stderr
+    assert "Traceback" not in stderr and "PARTIAL" in stderr
+    stored = len(list((out / "store").glob("*.parquet")))
+    assert 1 <= stored < 6
+    doc = json.loads((out / "compare.json").read_text())
+    assert doc["status"] == "partial" and doc["runs_not_run"] == 6 - stored
+    assert doc["completion_warnings"][0].startswith("PARTIAL REPORT")
+    assert "PARTIAL REPORT" in (out / "PARTIAL.txt").read_text()
+    assert "PARTIAL REPORT" in (out / "index.html").read_text()
+    trips = pd.read_csv(out / "trips.csv")
+    runs = trips.groupby(["replication", "strategy"]).size()
+    assert len(runs) == stored
+    # paired: only in a replication that every strategy finished
+    full = {r for r, n in trips.groupby("replication")["strategy"].nunique().items() if n == 3}
+    assert set(trips.loc[trips["paired"], "replication"]) <= full
+    # the same command again: the stored runs are not run again; the whole report
+    code = cli.main(["-q", *args])
+    assert code == 0
+    assert not (out / "PARTIAL.txt").exists()
+    assert json.loads((out / "compare.json").read_text())["status"] == "complete"
+    for n in ("trips.csv", "summary.csv", "headline.csv", "routing.csv", "index.html",
+              "compare.json", "energy_vs_time.png", "savings_by_od.png", "routes_map.png"):
+        assert (out / n).read_bytes() == (two_reports[0] / n).read_bytes(), n
+    assert len(list((out / "store").glob("*.parquet"))) == 6
+
+
+@pytest.mark.sumo
 def test_report_contents_and_no_invented_savings(two_reports):
     out = two_reports[0]
     trips = pd.read_csv(out / "trips.csv")
@@ -356,3 +406,25 @@ def test_json_on_stdout_and_nothing_else_with_a_verbose_configuration(tmp_path, 
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["headline"]
     assert (tmp_path / "cmp" / "sumo.log").read_text().count("Loading net-file") == 2
+
+
+def test_a_stored_run_is_keyed_by_its_task_and_the_contents_of_its_files(tmp_path):
+    import shutil
+
+    from roadload.compare.engine import _input_files, task_key
+
+    for f in HILLTOWN.iterdir():
+        if f.suffix == ".xml" or f.suffix == ".sumocfg":
+            shutil.copy(f, tmp_path / f.name)
+    cfg = tmp_path / TEST_CFG.name
+    opts = CompareOptions(config=str(cfg), replications=2, strategies=("shortest", "eco-static"))
+    p = plan(opts)
+    keys = [task_key(t, _input_files(p)) for t in p.tasks]
+    assert len(set(keys)) == 4
+    # the same task in another plan (one more replication) has the same key
+    q = plan(CompareOptions(config=str(cfg), replications=3, strategies=("shortest", "eco-static")))
+    assert [task_key(t, _input_files(q)) for t in q.tasks[:4]] == keys
+    # a route file changed: every run is another run
+    route = tmp_path / "background_medium.rou.xml"
+    route.write_text(route.read_text() + "<!-- changed -->\n")
+    assert not set(task_key(t, _input_files(p)) for t in p.tasks) & set(keys)

@@ -393,3 +393,21 @@ def test_roadload_fcd_on_parquet_imports_no_pandas(scenario, tmp_path):
     assert out.returncode == 0, out.stderr
     assert out.stdout.split()[-2:] == ["0", "False"]
     assert (tmp_path / "out" / "vehicles.csv").is_file()
+
+
+def test_a_corrupt_parquet_fcd_is_one_line(scenario, tmp_path):
+    """pyarrow's message on a damaged page header runs over two lines and quotes the
+    file's byte (issue 27); the command prints one line."""
+    d, _ = scenario
+    data = bytearray((d / "plain.parquet").read_bytes())
+    data[4] = 0x0F                       # the first page header, right after "PAR1"
+    bad = tmp_path / "bad.parquet"
+    bad.write_bytes(bytes(data))
+    r = cli("-q", "fcd", bad, "--net", d / "hill.net.xml", "--routes", d / "hill.rou.xml",
+            "--out", tmp_path / "out")
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert lines[0].startswith(f"roadload: error: {bad}: cannot read the FCD file: ")
+    assert "Deserializing page header failed" in lines[0] and "\x0f" not in lines[0]
+    assert not (tmp_path / "out").exists()

@@ -86,3 +86,18 @@ def test_the_reports_module_does_not_import_pandas():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.strip() == "False"
+
+
+@pytest.mark.parametrize("t, text", [
+    (1031.3999999999999, "1031.4 s (17 min 11 s)"),   # what PARTIAL.txt printed (issue 27)
+    (12.0, "12 s"), (0.2, "0.2 s"), (59.999, "59.999 s"),
+    (3725.5, "3725.5 s (1 h 2 min 6 s)"),            # 3725.5 rounds to 3726 s = 1 h 2 min 6 s
+    (None, "an unknown time"),
+])
+def test_times_for_people(t, text):
+    assert reports.time_text(t) == text
+
+
+def test_partial_txt_gives_the_time_for_people():
+    text = reports.partial_text(1031.3999999999999)
+    assert "t = 1031.4 s (17 min 11 s)." in text and "999" not in text

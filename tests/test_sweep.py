@@ -50,6 +50,13 @@ def write_spec(directory: Path, body: str, name: str = "sweep.toml") -> Path:
     ("colour = 1\n", "'colour': unknown key"),
     ("[vtype]\nmaas = [1500, 1800]\n", "'vtype.maas': 'maas' is not a SUMO vType attribute"),
     ("[vtype]\nroadload.cgHieght = 0.5\n", "'vtype.roadload.cgHieght': 'roadload.cgHieght' is not a roadload parameter"),
+    # issue 27: a misspelt device parameter ran 18 simulations with the default charge
+    ("[vtype]\ndevice.battery.chargLevel = [20000, 30000]\n",
+     "'vtype.device.battery.chargLevel': 'device.battery.chargLevel' is not a parameter of "
+     "SUMO 1.28's devices (did you mean 'device.battery.chargeLevel'?)"),
+    ("[vtype]\nhas.batery.device = true\n", "(did you mean 'has.battery.device'?)"),
+    ("[vtype]\nairDragCoeficient = 0.3\n", "(did you mean 'airDragCoefficient'?)"),
+    ("[vtype]\nmaas = [1500, 1800]\n", "(did you mean 'mass'?)"),
     ("[vtype]\npreset = [\"sumo-default\", \"ebus-13m\"]\n", "'vtype.preset': unknown vehicle preset 'ebus-13m'"),
     ("[vtype]\nmass = []\n", "'vtype.mass': an empty list"),
     ("[vtype]\nmass = [1500, \"heavy\"]\n", "'vtype.mass': mixes numbers, booleans and strings"),

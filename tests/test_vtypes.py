@@ -8,6 +8,7 @@ back from this code. The SUMO-marked tests run the real SUMO 1.28 binaries.
 import logging
 import math
 import os
+import re
 import subprocess
 import xml.etree.ElementTree as ET
 
@@ -444,3 +445,69 @@ def test_docs_cover_every_parameter_and_their_example_loads(tmp_path):
     path.write_text(example)
     v = resolve_vehicle(str(path))
     assert (v.name, v.mass_kg, v.cg_to_rear_m, v.drive_axle) == ("myEV", 1600.0, 2.77 - 1.30, "rear")
+
+
+# ------------------------------------------------------------------ unknown names (issue 27)
+def _sumo_help_device_options() -> set:
+    import re
+
+    text = subprocess.run([sumo_tools.binary("sumo"), "--help"], capture_output=True,
+                          text=True, check=True).stdout
+    return set(re.findall(r"--device\.([A-Za-z0-9._-]+)", text))
+
+
+def test_the_device_options_are_those_of_the_installed_sumo():
+    assert vtypes.SUMO_DEVICE_OPTIONS == _sumo_help_device_options()
+    assert {"battery", "rerouting", "emissions", "ssm", "taxi"} <= vtypes.SUMO_DEVICES
+
+
+def test_the_vtype_attributes_include_every_attribute_of_sumo_s_schema():
+    xsd = vtypes.xsd_vtype_attributes()
+    assert {"mass", "accel", "speedFactor", "tau", "delta", "lcStrategic"} <= xsd
+    for a in sorted(xsd - {"id"}):
+        assert vtypes.vtype_key_kind(a) == "attr", a
+
+
+@pytest.mark.parametrize("key", ["device.battery.capacity", "device.battery.chargeLevel",
+                                 "device.battery.maxPower", "device.rerouting.period",
+                                 "has.battery.device", "roadload.cgHeight", "myOwnParam",
+                                 "airDragCoefficient", "maximumBatteryCapacity", "gearRatio"])
+def test_known_and_free_param_keys_pass(key):
+    vtypes.check_param_key(key)
+
+
+@pytest.mark.parametrize("key, needle", [
+    ("device.battery.chargLevel", "did you mean 'device.battery.chargeLevel'?"),
+    ("device.battery.stateOfHealth", "not a parameter of SUMO 1.28's devices"),
+    ("device.rerouting.perod", "did you mean 'device.rerouting.period'?"),
+    ("has.battery", "did you mean 'has.battery.device'?"),
+    ("roadload.cgHieght", "did you mean 'roadload.cgHeight'?"),
+    ("airdragcoefficient", "did you mean 'airDragCoefficient'?"),
+    ("rollDragCoeficient", "did you mean 'rollDragCoefficient'?"),
+    ("propulsionEfficency", "did you mean 'propulsionEfficiency'?"),
+])
+def test_a_misspelt_key_in_an_interpreted_namespace_is_refused(key, needle):
+    with pytest.raises(UserError, match=re.escape(needle)):
+        vtypes.check_param_key(key)
+
+
+def test_a_vtype_file_with_a_misspelt_device_parameter_is_one_line_naming_file_and_vtype(tmp_path):
+    f = tmp_path / "ev.add.xml"
+    f.write_text('<additional>\n  <vType id="ev" emissionClass="Energy">\n'
+                 '    <param key="has.battery.device" value="true"/>\n'
+                 '    <param key="device.battery.chargLevel" value="20000"/>\n'
+                 '    <param key="myOwnNote" value="anything"/>\n'
+                 '  </vType>\n</additional>\n')
+    with pytest.raises(UserError) as exc:
+        load_vtypes(f)
+    text = str(exc.value)
+    assert "\n" not in text
+    assert f"{f}:2" in text and "vType 'ev'" in text
+    assert "'device.battery.chargLevel'" in text and "'device.battery.chargeLevel'" in text
+
+
+def test_every_shipped_and_sumo_vehicle_passes_the_check():
+    for name in vtypes.list_presets():
+        vtypes.resolve_vehicle(name)
+    for name in vtypes.list_mmpevem_presets():
+        vtypes.resolve_vehicle(name)

@@ -5,7 +5,10 @@
                      [--out DIR] [--json]
 
 Every input is checked before the first simulation starts; see :mod:`roadload.compare.engine`
-for what a run is and :mod:`roadload.compare.report` for the files written.
+for what a run is and :mod:`roadload.compare.report` for the files written. Each run is
+stored in ``OUT/store/`` as it finishes (:mod:`roadload.study.store`, as ``roadload
+sweep`` does): after Ctrl-C (exit code 130) the report is written over the finished runs
+and marked partial, and the same command again runs only the others.
 """
 
 from __future__ import annotations
@@ -80,13 +83,15 @@ def main(options) -> int:
     from roadload.compare.report import REPORT_MARKER, write_report
     from roadload.compare.statistics import strategies_without_trips
     from roadload.io.outputs import check_destination
+    from roadload.study.store import STORE
 
-    out = check_destination(options.out, marker=REPORT_MARKER)  # fail before the simulations
+    # fail before the simulations; the store of finished runs is kept (and resumed)
+    out = check_destination(options.out, marker=REPORT_MARKER, keep=(STORE,))
     opts = options_from(options)
     p = plan(opts)
     log.info("%d simulations (%d demand level(s) x %d replication(s) x %d strategies), %d at a time",
              len(p.tasks), len(p.demands), opts.replications, len(opts.strategies), opts.jobs)
-    result = execute(p)
+    result = execute(p, store=out)
     doc = write_report(result, out)
     if options.json:
         print(json.dumps(doc, indent=1, sort_keys=True))
@@ -96,6 +101,11 @@ def main(options) -> int:
         for line in doc["headline_notes"]:
             print(line)
         print(f"report: {out / 'index.html'}")
+    if result.interrupted:
+        done = len(p.tasks) - result.runs_not_run
+        print(f"roadload compare: interrupted: the report is PARTIAL ({done} of "
+              f"{len(p.tasks)} runs); the same command again runs the others", file=sys.stderr)
+        return 130
     empty = strategies_without_trips(doc["headline"], opts.strategies, p.demands)
     if empty:
         what = ", ".join(f"{s} ({d})" for d, s in empty)

@@ -335,30 +335,112 @@ class CompareResult:
     routing: list
     partial_runs: int
     sumo_logs: list = field(default_factory=list)
+    interrupted: bool = False        # Ctrl-C: the runs below were not run
+    runs_not_run: int = 0
 
 
-def execute(p: Plan) -> CompareResult:
+def execute(p: Plan, store=None) -> CompareResult:
     """Run every task of the plan on the study engine (Dask) and collect the trips.
 
     ``options.jobs`` local worker processes, or the cluster at ``options.scheduler``
     (:class:`roadload.study.engine.Engine`). A run that fails stops the comparison with
     its message, after the others have finished: a comparison with a strategy missing
-    in one replication would not be paired. Ctrl-C cancels the runs not yet finished.
+    in one replication would not be paired.
+
+    ``store``: a folder (compare's ``--out``) whose store of finished runs
+    (:mod:`roadload.study.store`, as ``roadload sweep``'s) is read first and written as
+    each run finishes: the runs stored there are not run again. Ctrl-C cancels the runs
+    not yet finished and returns what finished (:attr:`CompareResult.interrupted`);
+    without a store it raises KeyboardInterrupt.
     """
     from roadload.study.engine import Engine
 
-    tasks = p.tasks
-    labels = [f"{t.demand or 'config'}/r{t.replication}/{t.strategy}" for t in tasks]
+    labels = [f"{t.demand or 'config'}/r{t.replication}/{t.strategy}" for t in p.tasks]
+    results, todo = {}, []
+    files = _input_files(p) if store is not None else ""
+    for t in p.tasks:
+        got = stored_run(store, t, files) if store is not None else None
+        if got is None:
+            todo.append(t)
+        else:
+            results[t.index] = got
+    if results:
+        log.info("%d of %d runs are stored from before; running the other %d",
+                 len(results), len(p.tasks), len(todo))
+
+    def finished(outcome):
+        if outcome.ok and store is not None:
+            store_run(store, todo[outcome.index], outcome.value, files)
+
     with Engine(p.options.jobs, p.options.scheduler, p.options.progress) as engine:
-        outcomes = engine.run(_run_task, tasks, labels=labels)
-    if engine.interrupted:
+        outcomes = engine.run(_run_task, todo, labels=[labels[t.index] for t in todo],
+                              on_result=finished, done=len(results))
+    if engine.interrupted and store is None:
         raise KeyboardInterrupt
     failed = [o for o in outcomes if not o.ok]
-    if failed:
+    if failed and not engine.interrupted:
         first = failed[0]
-        raise UserError(f"{len(failed)} of {len(tasks)} simulations failed; the first, "
-                        f"{labels[first.index]}: {first.error}")
-    return collect(p, [o.value for o in outcomes])
+        raise UserError(f"{len(failed)} of {len(p.tasks)} simulations failed; the first, "
+                        f"{labels[todo[first.index].index]}: {first.error}")
+    results.update((todo[o.index].index, o.value) for o in outcomes if o.ok)
+    result = collect(p, list(results.values()))
+    result.interrupted = engine.interrupted
+    result.runs_not_run = len(p.tasks) - len(results)
+    return result
+
+
+# ------------------------------------------------------------------ the store of runs
+#: Metadata key of a stored compare run (:mod:`roadload.study.store`).
+STORE_META_KEY = b"roadload.compare.run"
+#: Version of a run's key; change it when a run's meaning changes for the same task.
+STORE_KEY_VERSION = 1
+
+
+def _input_files(p: Plan) -> str:
+    """A hash of the contents of the files that the runs read: the configuration, its
+    network, route and additional files, and the demand levels' route files."""
+    from roadload.sim.runner import read_sumocfg
+    from roadload.study.store import files_digest
+
+    f = read_sumocfg(p.config)
+    demand = [demand_file(p.config, d) for d in p.demands if d]
+    return files_digest([p.config, f.net_file, *f.route_files, *f.additional_files, *demand])
+
+
+def task_key(task: RunTask, files: str = "") -> str:
+    """The store's key of a run: every field of its task but its place in the plan, and
+    the hash of the files it reads (:func:`_input_files`)."""
+    from dataclasses import asdict
+
+    from roadload.study.store import run_key
+
+    fields = asdict(task)
+    del fields["index"]
+    if not fields["sumo_args"]:
+        del fields["sumo_args"]
+    return run_key({"v": STORE_KEY_VERSION, "files": files, **fields})
+
+
+def store_run(out, task: RunTask, value: dict, files: str = "") -> None:
+    """Write what :func:`_run_task` returned into the store of ``out``."""
+    import pandas as pd
+
+    from roadload.study import store
+
+    info = {k: v for k, v in value.items() if k not in ("trips", "index")}
+    store.save(out, task_key(task, files), pd.DataFrame(value["trips"]), info, STORE_META_KEY)
+
+
+def stored_run(out, task: RunTask, files: str = "") -> dict | None:
+    """A run of the store of ``out`` as :func:`_run_task` returned it, or None."""
+    from roadload.study import store
+
+    got = store.load(out, task_key(task, files), STORE_META_KEY)
+    if got is None:
+        return None
+    frame, info = got
+    info.pop("key", None)
+    return {**info, "index": task.index, "trips": frame.to_dict(orient="records")}
 
 
 def collect(p: Plan, results: list) -> CompareResult:

@@ -29,6 +29,13 @@ an earlier one as a whole, and a folder holding anything else is refused:
 ``sumo.log``
     SUMO's messages of every run.
 ``energy_vs_time.png``, ``savings_by_od.png``, ``routes_map.png``, ``index.html``
+``PARTIAL.txt``
+    Only after a Ctrl-C: the tables cover the runs that finished (``compare.json`` says
+    ``"status": "partial"`` and ``runs_not_run``), paired as always over the strategies
+    compared, so a replication with a strategy not run has no paired trips.
+``store/``
+    Every finished run (:mod:`roadload.study.store`), kept when a new report replaces
+    the old one: the same command again runs only the runs not stored.
 
 Nothing in these files but ``sumo.log`` (where SUMO may write its own timings)
 depends on the wall clock, so runs with the same inputs and seed give byte-identical
@@ -46,6 +53,7 @@ from pathlib import Path
 import numpy as np
 
 from roadload.io.outputs import staged_dir
+from roadload.study.store import STORE
 
 log = logging.getLogger(__name__)
 
@@ -370,6 +378,24 @@ def sumo_log_text(result) -> str:
     return "".join(parts)
 
 
+def completion_status(result) -> dict:
+    """``status`` (complete or partial: interrupted) and ``runs_not_run`` of compare.json."""
+    return {"status": "partial" if getattr(result, "interrupted", False) else "complete",
+            "runs_not_run": int(getattr(result, "runs_not_run", 0))}
+
+
+def partial_warning(result) -> list[str]:
+    """The line that marks a report over an interrupted comparison (none otherwise)."""
+    if not getattr(result, "interrupted", False):
+        return []
+    n = len(result.plan.tasks)
+    return [f"PARTIAL REPORT: interrupted with {n - result.runs_not_run} of {n} runs finished. "
+            "The tables cover those runs only; a trip is paired only when it completed under "
+            "every strategy of its replication, so a replication with a strategy not run "
+            "has no paired trips. The same command again runs the others (the finished ones "
+            "are kept in store/) and writes the whole report."]
+
+
 def write_report(result, out_dir: Path) -> dict:
     """Write every report file for a :class:`roadload.compare.engine.CompareResult`; returns the summary dict."""
     from roadload.compare.statistics import completion_warnings, summarize, trips_frame
@@ -397,8 +423,8 @@ def write_report(result, out_dir: Path) -> dict:
         "runs that did not complete": result.partial_runs,
     }
     notes = headline_text(headline)
-    warnings = completion_warnings(headline)
-    with staged_dir(out_dir, marker=REPORT_MARKER, flag="--out") as tmp:
+    warnings = partial_warning(result) + completion_warnings(headline)
+    with staged_dir(out_dir, marker=REPORT_MARKER, flag="--out", keep=(STORE,)) as tmp:
         trips.to_csv(tmp / "trips.csv", index=False, float_format=FLOAT_FORMAT)
         summary.to_csv(tmp / "summary.csv", index=False, float_format=FLOAT_FORMAT)
         headline.to_csv(tmp / "headline.csv", index=False, float_format=FLOAT_FORMAT)
@@ -407,6 +433,9 @@ def write_report(result, out_dir: Path) -> dict:
         doc = {"settings": {k: _clean(v) for k, v in settings.items()}, "headline_notes": notes,
                "completion_warnings": warnings,
                "headline": _records(headline), "summary": _records(summary), "routing": _records(routing)}
+        doc.update(completion_status(result))
+        if doc["status"] == "partial":
+            (tmp / "PARTIAL.txt").write_text(warnings[0] + "\n")
         (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
         if not summary.empty:
             figure_energy_vs_time(summary, tmp / "energy_vs_time.png")

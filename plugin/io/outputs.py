@@ -108,19 +108,21 @@ def _concerns(filename, target: Path) -> bool:
         return False
 
 
-def check_destination(out, *, marker: str | None = None) -> Path:
+def check_destination(out, *, marker: str | None = None, keep: tuple = ()) -> Path:
     """Check that ``out`` can receive a staged output folder; return it as a :class:`Path`.
 
     Raises :class:`UserError` when ``out`` exists and is not a folder, or, with
     ``marker``, when it is a non-empty folder without the file ``marker`` (files that
     the replace would remove but that are not an earlier output of this command).
-    Write access is checked when the staging folder is made.
+    Write access is checked when the staging folder is made. The entries named in
+    ``keep`` (e.g. a store of finished runs) do not count as such files.
     """
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise UserError("exists and is not a folder", where=str(out))
     if marker is not None and out.is_dir():
-        others = [p for p in out.iterdir() if not p.name.startswith(STAGE_PREFIX)]
+        others = [p for p in out.iterdir()
+                  if not p.name.startswith(STAGE_PREFIX) and p.name not in keep]
         if others and not (out / marker).exists():
             raise UserError(f"exists and is not an earlier output (no {marker}); its files would be "
                             "replaced, give a new or empty folder", where=str(out))
@@ -128,7 +130,7 @@ def check_destination(out, *, marker: str | None = None) -> Path:
 
 
 @contextlib.contextmanager
-def staged_dir(out, *, marker: str | None = None, flag: str | None = None):
+def staged_dir(out, *, marker: str | None = None, flag: str | None = None, keep: tuple = ()):
     """Stage an output folder; move its files into ``out`` when the block succeeds.
 
     Parameters
@@ -140,13 +142,16 @@ def staged_dir(out, *, marker: str | None = None, flag: str | None = None):
         output of the same command (see the module notes). Default: merge.
     flag : str, optional
         The option that named ``out`` (e.g. ``"--out"``), added to a write error as a hint.
+    keep : tuple of str, optional
+        With ``marker``: entries of ``out`` that the replace leaves where they are
+        (``compare``'s store of finished runs), unless the block writes one of that name.
 
     Yields
     ------
     Path
         The staging folder: write every output file into it.
     """
-    out = check_destination(out, marker=marker)
+    out = check_destination(out, marker=marker, keep=keep)
     existed = out.is_dir()
     base = out if existed else out.absolute().parent
     with _user_error("cannot write here", out, flag):
@@ -156,12 +161,12 @@ def staged_dir(out, *, marker: str | None = None, flag: str | None = None):
         with _user_error("cannot write the results", out, flag, about=stage):
             yield stage
         with _user_error("cannot move the results into place", out, flag):
-            _commit(stage, out, existed, replace=marker is not None)
+            _commit(stage, out, existed, replace=marker is not None, keep=keep)
     finally:
         shutil.rmtree(stage, ignore_errors=True)
 
 
-def _commit(stage: Path, out: Path, existed: bool, *, replace: bool) -> None:
+def _commit(stage: Path, out: Path, existed: bool, *, replace: bool, keep: tuple = ()) -> None:
     if not existed:
         try:
             os.rename(stage, out)  # the whole folder appears at once
@@ -175,7 +180,8 @@ def _commit(stage: Path, out: Path, existed: bool, *, replace: bool) -> None:
         if replace:
             trash = _fresh_dir(out, STAGE_PREFIX)
             for old in out.iterdir():
-                if old not in (stage, trash):
+                if old not in (stage, trash) and (old.name not in keep
+                                                  or (stage / old.name).exists()):
                     os.replace(old, trash / old.name)
         for item in sorted(stage.iterdir()):
             dest = out / item.name

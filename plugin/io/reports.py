@@ -22,6 +22,7 @@ from __future__ import annotations
 import csv
 import json
 import logging
+import math
 import os
 from pathlib import Path
 
@@ -354,15 +355,35 @@ def write_reports(out_dir, *, vehicles: dict, edges: dict, summary: dict, traces
             (tmp / name).write_text(text)
             files.append(name)
         if summary.get("status") == "partial":
-            (tmp / "PARTIAL.txt").write_text(
-                "PARTIAL REPORT: the run was interrupted at t = "
-                f"{summary.get('end_time_s')} s. Vehicles with status 'running' had not "
-                "arrived; every total covers only the simulated time up to the interruption.\n")
+            (tmp / "PARTIAL.txt").write_text(partial_text(summary.get("end_time_s")))
             files.append("PARTIAL.txt")
         summary = dict(summary, files=sorted(files + ["summary.json"]))
         (tmp / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default,
                                                      allow_nan=False) + "\n")
     return Path(out_dir)
+
+
+def time_text(t_s) -> str:
+    """A simulation time for people: ``1031.4 s (17 min 11 s)``; SUMO's times are
+    multiples of its step (at most milliseconds), so three decimals at most, without
+    trailing zeros (``1031.3999999999999`` is 1031.4)."""
+    if t_s is None or not math.isfinite(float(t_s)):
+        return "an unknown time"
+    t = float(t_s)
+    text = f"{t:.3f}".rstrip("0").rstrip(".")
+    if abs(t) < 60:
+        return f"{text} s"
+    m, sec = divmod(round(abs(t)), 60)
+    h, m = divmod(m, 60)
+    clock = (f"{h} h {m} min {sec} s" if h else f"{m} min {sec} s")
+    return f"{text} s ({'-' if t < 0 else ''}{clock})"
+
+
+def partial_text(end_time_s) -> str:
+    """The text of ``PARTIAL.txt``."""
+    return (f"PARTIAL REPORT: the run was interrupted at t = {time_text(end_time_s)}. Vehicles "
+            "with status 'running' had not arrived; every total covers only the simulated "
+            "time up to the interruption.\n")
 
 
 def _sum(values) -> float:

@@ -337,10 +337,11 @@ def params_from_sumo(vtype_id: str, attrs: dict, params: dict,
     if f"'{vtype_id}'" not in where:
         where = f"{where}: vType '{vtype_id}'"
 
-    unknown = sorted(k for k in params if k.startswith(PREFIX) and k not in KNOWN_ROADLOAD_KEYS)
-    if unknown:
-        raise UserError(f"parameter '{unknown[0]}' is not a roadload parameter (known: "
-                        f"{', '.join(sorted(KNOWN_ROADLOAD_KEYS))})", where=where)
+    for k in sorted(params):
+        try:
+            check_param_key(k)
+        except UserError as exc:
+            raise UserError(f"parameter {exc}", where=where) from None
 
     values: dict[str, object] = {}
     given: dict[str, str] = {}  # field -> key it was read from
@@ -828,6 +829,161 @@ SUMO_ENERGY_PARAMS = frozenset("""
 #: Prefixes of SUMO's device parameters (``device.battery.capacity``, ``has.battery.device``).
 SUMO_PARAM_PREFIXES = ("device.", "has.")
 
+# --------------------------------------------------------------------------------------
+# the names SUMO knows: a misspelt one is refused (docs/vehicles.md, "Unknown names")
+
+#: SUMO 1.28's ``--device.*`` options, without the ``device.`` (``sumo --help``;
+#: tests/test_vtypes.py holds the list equal to the installed sumo's). Each is also a
+#: vehicle and vType parameter of the same name: SUMO's devices read the parameter
+#: ``device.<option>`` of the vehicle, then of its vType, before the option
+#: (MSDevice::getStringParam, getFloatParam, getBoolParam).
+SUMO_DEVICE_OPTIONS = frozenset("""
+    battery.deterministic battery.explicit battery.probability battery.track-fuel
+    bluelight.deterministic bluelight.explicit bluelight.mingapfactor bluelight.probability
+    bluelight.reactiondist
+    btreceiver.all-recognitions btreceiver.deterministic btreceiver.explicit
+    btreceiver.offtime btreceiver.probability btreceiver.range
+    btsender.deterministic btsender.explicit btsender.probability
+    driverstate.deterministic driverstate.errorNoiseIntensityCoefficient
+    driverstate.errorTimeScaleCoefficient driverstate.explicit
+    driverstate.freeSpeedErrorCoefficient driverstate.headwayChangePerceptionThreshold
+    driverstate.headwayErrorCoefficient driverstate.initialAwareness
+    driverstate.maximalReactionTime driverstate.minAwareness driverstate.probability
+    driverstate.speedDifferenceChangePerceptionThreshold
+    driverstate.speedDifferenceErrorCoefficient
+    elechybrid.deterministic elechybrid.explicit elechybrid.probability
+    emissions.begin emissions.deterministic emissions.explicit emissions.period
+    emissions.probability
+    example.deterministic example.explicit example.parameter example.probability
+    fcd-replay.consistency fcd-replay.deterministic fcd-replay.explicit fcd-replay.files
+    fcd-replay.probability
+    fcd.begin fcd.deterministic fcd.explicit fcd.period fcd.probability fcd.radius
+    friction.deterministic friction.explicit friction.offset friction.probability
+    friction.stdDev
+    glosa.add-switchtime glosa.deterministic glosa.explicit glosa.ignore-cfmodel
+    glosa.max-speedfactor glosa.min-speed glosa.override-safety glosa.probability
+    glosa.range glosa.use-queue
+    rerouting.adaptation-interval rerouting.adaptation-steps rerouting.adaptation-weight
+    rerouting.bike-speeds rerouting.cch-ensemble rerouting.cch-update-threshold.constant
+    rerouting.cch-update-threshold.factor rerouting.deterministic rerouting.explicit
+    rerouting.init-with-loaded-weights rerouting.invalidation rerouting.mode
+    rerouting.output rerouting.period rerouting.pre-period rerouting.probability
+    rerouting.railsignal rerouting.synchronize rerouting.threads
+    rerouting.threshold.constant rerouting.threshold.factor rerouting.with-taz
+    ssm.deterministic ssm.exclude-conflict-types ssm.explicit ssm.extratime ssm.file
+    ssm.filter-edges.input-file ssm.geo ssm.mdrac.prt ssm.measures ssm.probability
+    ssm.range ssm.thresholds ssm.trajectories ssm.write-lane-positions ssm.write-na
+    ssm.write-positions
+    stationfinder.chargeType stationfinder.chargingStrategy
+    stationfinder.checkEnergyForRoute stationfinder.deterministic
+    stationfinder.emptyThreshold stationfinder.explicit
+    stationfinder.maxDistanceToReplacedStop stationfinder.maxEuclideanDistance
+    stationfinder.minOpportunityDuration stationfinder.needToChargeLevel
+    stationfinder.opportunisticChargeLevel stationfinder.probability stationfinder.radius
+    stationfinder.repeat stationfinder.replacePlannedStop stationfinder.rescueAction
+    stationfinder.rescueTime stationfinder.reserveFactor stationfinder.saturatedChargeLevel
+    stationfinder.waitForCharge
+    taxi.deterministic taxi.dispatch-algorithm taxi.dispatch-algorithm.output
+    taxi.dispatch-algorithm.params taxi.dispatch-keep-unreachable taxi.dispatch-period
+    taxi.explicit taxi.idle-algorithm taxi.idle-algorithm.output taxi.probability
+    taxi.vclasses
+    toc.automatedType toc.deterministic toc.dynamicMRMProbability toc.dynamicToCThreshold
+    toc.explicit toc.file toc.initialAwareness toc.lcAbstinence toc.manualType
+    toc.maxPreparationAccel toc.mrmDecel toc.mrmKeepRight toc.mrmSafeSpot
+    toc.mrmSafeSpotDuration toc.ogChangeRate toc.ogMaxDecel toc.ogNewSpaceHeadway
+    toc.ogNewTimeHeadway toc.probability toc.recoveryRate toc.responseTime
+    toc.useColorScheme
+    tripinfo.deterministic tripinfo.explicit tripinfo.probability
+    vehroute.deterministic vehroute.explicit vehroute.probability
+""".split())
+
+#: Device parameters of SUMO 1.28 that are not options, without the ``device.``: the
+#: battery device's (MSDevice_Battery::buildVehicleDevices reads capacity, chargeLevel,
+#: stoppingThreshold, maximumChargeRate, chargeLevelTable, chargeCurveTable,
+#: maximumDischargeRate and minimumChargeLevel; SUMO's later stateOfHealth is not read
+#: by 1.28: checked, a vType with 0.5 started with the full default charge), those that
+#: the taxi, bluelight and station-finder devices read (the ``device.*`` strings of the
+#: 1.28 sumo binary that are no options), and ``battery.maxPower``, which SUMO's own
+#: MMPEVEM vType files (data/emissions/MMPEVEM) set.
+SUMO_DEVICE_PARAMS = frozenset("""
+    battery.capacity battery.chargeLevel battery.stoppingThreshold battery.maximumChargeRate
+    battery.chargeLevelTable battery.chargeCurveTable battery.maximumDischargeRate
+    battery.minimumChargeLevel battery.maxPower
+    taxi.pickUpDuration taxi.dropOffDuration taxi.parking taxi.end taxi.stands-rerouter
+    taxi.swapGroup
+    bluelight.near-dist bluelight.reaction-prob-far bluelight.reaction-prob-near
+    stationfinder.charging
+""".split())
+
+#: SUMO's devices (``has.<device>.device`` equips a vehicle with one).
+SUMO_DEVICES = frozenset(k.split(".")[0] for k in SUMO_DEVICE_OPTIONS)
+
+#: A key this close to a known one (difflib's ratio), or equal to it but for case, is a
+#: typo of it (see :func:`check_param_key`).
+TYPO_RATIO = 0.85
+
+
+def _suggestion(key: str, known) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(key, sorted(known), n=1, cutoff=0.6)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def model_param_keys() -> frozenset:
+    """The parameter keys SUMO's Energy and MMPEVEM models, its battery device (by their
+    old names) and this package read (:data:`PARAMETERS`, :data:`SUMO_ENERGY_PARAMS`,
+    :data:`MMPEVEM_PARAMETERS`): a key close to one of them is a typo."""
+    return frozenset({p.key for p in PARAMETERS + MMPEVEM_PARAMETERS if p.kind == "param"}
+                     | {k for p in PARAMETERS for k in p.old_keys}
+                     | SUMO_ENERGY_PARAMS | {_LOADING})
+
+
+def check_param_key(key: str) -> None:
+    """Refuse a ``<param>`` key in a namespace that SUMO or this package interprets,
+    unless it is known there; return quietly for any other key (SUMO lets a vType carry
+    parameters of any name).
+
+    * ``device.*``: a device parameter of SUMO 1.28 (:data:`SUMO_DEVICE_OPTIONS`,
+      :data:`SUMO_DEVICE_PARAMS`); ``has.*``: ``has.<device>.device``;
+    * ``roadload.*``: this package's (:data:`KNOWN_ROADLOAD_KEYS`);
+    * any other key that equals a parameter of SUMO's Energy or MMPEVEM model but for
+      case, or is as close to one as a typo (:data:`TYPO_RATIO`): ``airDragCoeficient``.
+
+    Raises
+    ------
+    UserError
+        One line naming the key, the namespace and the closest known key.
+    """
+    import difflib
+
+    if key.startswith("device."):
+        known = {f"device.{k}" for k in SUMO_DEVICE_OPTIONS | SUMO_DEVICE_PARAMS}
+        if key not in known:
+            raise UserError(f"'{key}' is not a parameter of SUMO 1.28's devices"
+                            + _suggestion(key, known))
+        return
+    if key.startswith("has."):
+        known = {f"has.{d}.device" for d in SUMO_DEVICES}
+        if key not in known:
+            raise UserError(f"'{key}' names no SUMO 1.28 device (has.<device>.device)"
+                            + _suggestion(key, known))
+        return
+    if key.startswith(PREFIX):
+        if key not in KNOWN_ROADLOAD_KEYS:
+            raise UserError(f"'{key}' is not a roadload parameter"
+                            + _suggestion(key, KNOWN_ROADLOAD_KEYS)
+                            + f" (known: {', '.join(sorted(KNOWN_ROADLOAD_KEYS))})")
+        return
+    known = model_param_keys()
+    if key in known:
+        return
+    ratio, best = max((1.0 if key.lower() == k.lower()
+                       else difflib.SequenceMatcher(None, key, k).ratio(), k) for k in sorted(known))
+    if ratio >= TYPO_RATIO:
+        raise UserError(f"'{key}' is not a parameter of SUMO's Energy or MMPEVEM model "
+                        f"or of roadload (did you mean '{best}'?); SUMO would ignore it")
+
 
 def vtype_key_kind(key: str) -> str:
     """Where a vType key goes: ``"attr"``, ``"param"``; :class:`UserError` if unknown.
@@ -837,18 +993,44 @@ def vtype_key_kind(key: str) -> str:
     (:data:`SUMO_ENERGY_PARAMS`), SUMO's device parameters (``device.*``, ``has.*``) and
     the ``roadload.`` keys.
     """
-    if key in SUMO_VTYPE_ATTRIBUTES:
+    if key in SUMO_VTYPE_ATTRIBUTES or key in xsd_vtype_attributes():
         return "attr"
-    if key.startswith(PREFIX):
-        if key not in KNOWN_ROADLOAD_KEYS:
-            raise UserError(f"'{key}' is not a roadload parameter (known: "
-                            f"{', '.join(sorted(KNOWN_ROADLOAD_KEYS))})")
+    if key.startswith((PREFIX, *SUMO_PARAM_PREFIXES)):
+        check_param_key(key)
         return "param"
-    known = {p.key for p in PARAMETERS} | {k for p in PARAMETERS for k in p.old_keys}
-    if key in known or key in SUMO_ENERGY_PARAMS or key.startswith(SUMO_PARAM_PREFIXES):
+    if key in model_param_keys():
         return "param"
+    import difflib
+
+    known = sorted(SUMO_VTYPE_ATTRIBUTES | xsd_vtype_attributes() | model_param_keys())
+    close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
     raise UserError(f"'{key}' is not a SUMO vType attribute, a parameter of SUMO's Energy "
-                    "or MMPEVEM model, a device.* parameter or a roadload. parameter")
+                    "or MMPEVEM model, a device.* parameter or a roadload. parameter"
+                    + (f" (did you mean '{close[0]}'?)" if close else ""))
+
+
+def xsd_vtype_attributes() -> frozenset:
+    """The attributes of ``<vType>`` in SUMO's schema (the wheel's
+    data/xsd/types/route.xsd, ``vTypeBaseType``: with those of every car-following
+    model), read once."""
+    global _XSD_ATTRIBUTES
+    if _XSD_ATTRIBUTES is None:
+        import xml.etree.ElementTree as ET
+
+        from roadload.io.sumo_tools import sumo_home
+
+        x = "{http://www.w3.org/2001/XMLSchema}"
+        try:
+            root = ET.parse(sumo_home() / "data" / "xsd" / "types" / "route.xsd").getroot()
+            base = next(t for t in root.iter(f"{x}complexType")
+                        if t.get("name") == "vTypeBaseType")
+            _XSD_ATTRIBUTES = frozenset(a.get("name") for a in base.iter(f"{x}attribute"))
+        except (OSError, ET.ParseError, StopIteration, UserError):
+            _XSD_ATTRIBUTES = frozenset()
+    return _XSD_ATTRIBUTES
+
+
+_XSD_ATTRIBUTES = None
 
 
 def _energy_keys() -> frozenset:

@@ -165,7 +165,7 @@ def read_fcd(path):
     except UserError:
         raise
     except Exception as exc:  # pyarrow / pandas raise many kinds
-        raise UserError(f"cannot read the FCD file: {exc}", where=str(path)) from None
+        raise UserError(f"cannot read the FCD file: {_one_line(exc)}", where=str(path)) from None
     end_time = raw.attrs.get("end_time_s")
     df = raw.rename(columns={c: VARIABLE_MAP[c] for c in raw.columns if c in VARIABLE_MAP})
     df = df[[c for c in dict.fromkeys(VARIABLE_MAP.values()) if c in df.columns]]
@@ -406,6 +406,13 @@ def _parquet_columns(table) -> FcdColumns | None:
                       numbers.get("y_m"), end_time)
 
 
+def _one_line(exc) -> str:
+    """A reader's message on one line: pyarrow's say "Couldn't deserialize thrift: ...",
+    a newline, then "Deserializing page header failed.", and may quote the file's bytes."""
+    text = "".join(c if c.isprintable() else " " for c in str(exc))
+    return " ".join(text.split()) or type(exc).__name__
+
+
 def step_length(times: np.ndarray) -> float:
     """The step length of an FCD: the smallest positive difference between its times. [s]"""
     u = np.sort(np.asarray(times, dtype=float))
@@ -417,7 +424,7 @@ def step_length(times: np.ndarray) -> float:
                         "(give --step-length)")
     dt = float(d.min())
     if np.any(np.abs(d / dt - np.round(d / dt)) > 1e-6):
-        raise UserError(f"the FCD's time steps are not multiples of {dt} s: was it written "
+        raise UserError(f"the FCD's time steps are not multiples of {dt:.6g} s: was it written "
                         "with --device.fcd.period? (the model needs every simulation step)")
     return dt
 

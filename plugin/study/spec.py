@@ -148,7 +148,9 @@ def with_sumo_args(sweep: Sweep, sumo_args) -> Sweep:
 
 def _key(key: str, sumo_args: tuple) -> str:
     """A run's key with SUMO's options (a run without them keeps its key)."""
-    return hashlib.sha256(json.dumps([key, list(sumo_args)]).encode()).hexdigest()[:20]
+    from roadload.study.store import run_key
+
+    return run_key([key, list(sumo_args)])
 
 
 def _fail(path: Path, key: str, message: str):

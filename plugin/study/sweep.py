@@ -40,11 +40,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from roadload.errors import UserError
+from roadload.study import store
 from roadload.study.spec import Run, Sweep
 
 log = logging.getLogger(__name__)
 
-STORE = "store"
+STORE = store.STORE
 MARKER = "sweep.json"
 #: Vehicles shorter than this are left out of the per-vehicle spread (their Wh/km is noise).
 MIN_DISTANCE_M = 100.0
@@ -135,42 +136,16 @@ def simulate(run: Run) -> dict:
 
 
 # ------------------------------------------------------------------ the store
-def _store_path(out: Path, run: Run) -> Path:
-    return out / STORE / f"{run.key}.parquet"
-
-
 def store_result(out: Path, run: Run, value: dict, wall_s: float) -> None:
-    """Write a finished run into the store, atomically."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    from roadload.io.outputs import atomic_file
-
-    info = {"key": run.key, "axes": [[a, v] for a, v in run.axes], "wall_s": round(wall_s, 3),
+    """Write a finished run into the store (:mod:`roadload.study.store`), atomically."""
+    info = {"axes": [[a, v] for a, v in run.axes], "wall_s": round(wall_s, 3),
             "end_time_s": value["end_time_s"], "sumo_warnings": value["sumo_warnings"]}
-    table = pa.Table.from_pandas(value["vehicles"], preserve_index=False)
-    table = table.replace_schema_metadata({**(table.schema.metadata or {}),
-                                           META_KEY: json.dumps(info).encode()})
-    with atomic_file(_store_path(out, run), flag="--out") as tmp:
-        pq.write_table(table, tmp)
+    store.save(out, run.key, value["vehicles"], info, META_KEY)
 
 
 def load_result(out: Path, run: Run):
     """A stored run as (vehicles, info), or None if it is not stored (or unreadable)."""
-    import pyarrow.parquet as pq
-
-    path = _store_path(out, run)
-    if not path.is_file():
-        return None
-    try:
-        table = pq.read_table(path)
-        info = json.loads(table.schema.metadata[META_KEY])
-    except Exception as exc:  # noqa: BLE001 - a damaged file is run again
-        log.warning("%s: cannot read the stored run (%s); running it again", path, exc)
-        return None
-    if info.get("key") != run.key:
-        return None
-    return table.to_pandas(), info
+    return store.load(out, run.key, META_KEY)
 
 
 # ------------------------------------------------------------------ the sweep
