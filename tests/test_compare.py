@@ -428,3 +428,63 @@ def test_a_stored_run_is_keyed_by_its_task_and_the_contents_of_its_files(tmp_pat
     route = tmp_path / "background_medium.rou.xml"
     route.write_text(route.read_text() + "<!-- changed -->\n")
     assert not set(task_key(t, _input_files(p)) for t in p.tasks) & set(keys)
+
+
+def test_the_routes_map_is_legible_in_index_html_and_marks_origin_and_destination(monkeypatch, tmp_path):
+    """Eight OD pairs, as on the city: every text of routes_map.png is at least 10 px high
+    at the width index.html shows it; each panel marks its origin and its destination."""
+    from roadload.compare import report
+    from roadload.io.net import road_graph
+    from roadload.routing import router as routing
+
+    p = plan(CompareOptions(config=str(TEST_CFG), replications=1, strategies=("shortest",)))
+    graph = road_graph(p.net_file)
+    r = routing.Router(graph, "passenger")
+    routes, ids = {}, []
+    for k in range(8):
+        q = p.pairs[k % len(p.pairs)]
+        od = f"{q.id}-{k}"
+        ids.append(od)
+        routes[(od, "_from")], routes[(od, "_to")] = q.from_edge, q.to_edge
+        routes[(od, "shortest")] = r.route(q.from_edge, q.to_edge, routing.length_costs(graph)).edges
+    saved = {}
+    monkeypatch.setattr(report, "_save", lambda fig, path: saved.setdefault("fig", fig))
+    report.figure_routes(graph, routes, ids, tmp_path / "routes_map.png")
+    fig = saved["fig"]
+    dpi = 110                                   # report._save
+    scale = min(1.0, report.HTML_IMAGE_WIDTH_PX / (fig.get_figwidth() * dpi))
+    px = lambda t: t.get_fontsize() * dpi / 72 * scale  # noqa: E731
+    texts = []
+    for ax in fig.axes:
+        texts += [t for t in ax.get_xticklabels() + ax.get_yticklabels() if t.get_text()]
+        legend = ax.get_legend()
+        if legend is not None:
+            texts += legend.get_texts()
+    for legend in fig.legends:
+        texts += legend.get_texts()
+    assert len(texts) > 20 and "destination" in [t.get_text() for t in texts]
+    assert min(px(t) for t in texts) >= 10
+    panels = [ax for ax in fig.axes if ax.get_title() in ids]
+    assert len(panels) == 8
+    for ax, od in zip(panels, ids):
+        ends = {line.get_marker(): tuple(line.get_xydata()[0]) for line in ax.get_lines()
+                if line.get_marker() in ("o", "s")}
+        q = p.pairs[ids.index(od) % len(p.pairs)]
+        assert ends["o"] == pytest.approx(tuple(graph.edge_xy[graph.code_of[q.from_edge]][0]))
+        assert ends["s"] == pytest.approx(tuple(graph.edge_xy[graph.code_of[q.to_edge]][-1]))
+
+
+def test_the_measured_costs_section_only_when_a_strategy_routed_on_them():
+    from roadload.compare.report import _routing_section
+
+    rows = [{"demand": "", "strategy": s, "runs": 1, "routings": 8} for s in ("shortest", "eco-static")]
+    assert _routing_section(pd.DataFrame(rows)) == []
+    rows.append({"demand": "", "strategy": "eco-dynamic", "runs": 1, "routings": 8})
+    assert "Routing on measured costs" in "".join(_routing_section(pd.DataFrame(rows)))
+
+
+@pytest.mark.sumo
+def test_index_html_leaves_out_the_measured_costs_without_a_dynamic_strategy(past_the_end, two_reports):
+    on, _ = past_the_end                        # shortest and eco-static
+    assert "Routing on measured costs" not in (on / "index.html").read_text()
+    assert "Routing on measured costs" in (two_reports[0] / "index.html").read_text()

@@ -378,3 +378,26 @@ def test_compare_on_the_engine_gives_the_trips_of_the_runs_done_directly():
     trips.sort(key=lambda t: (t["demand"], t["od"], order[t["strategy"]], t["replication"], t["vehicle"]))
     assert len(trips) > 0
     assert pd.DataFrame(result.trips).equals(pd.DataFrame(trips))
+
+
+@pytest.mark.parametrize("axis, label", [
+    ("vtype.mass", "vtype.mass [kg]"), ("vtype.device.battery.capacity", "vtype.device.battery.capacity [Wh]"),
+    ("vtype.maxSpeed", "vtype.maxSpeed [m/s]"), ("vtype.roadload.cgHeight", "vtype.roadload.cgHeight [m]"),
+    ("vtype.maximumPower", "vtype.maximumPower [W]"), ("wind_speed_mps", "wind_speed_mps [m/s]"),
+    ("temperature_c", "temperature_c [°C]"), ("seed", "seed"), ("vtype.airDragCoefficient", "vtype.airDragCoefficient"),
+])
+def test_the_sweep_figures_give_each_axis_its_unit(tmp_path, monkeypatch, axis, label):
+    import matplotlib.figure
+    import pandas as pd
+
+    from roadload.study import sweep as sw
+
+    runs = pd.DataFrame({"run": [0, 1], "run_key": ["a", "b"], axis: [1.0, 2.0],
+                         "status": ["ok", "ok"], "wh_per_km": [150.0, 160.0]})
+    vehicles = pd.DataFrame({axis: [1.0, 2.0], "distance_m": [1000.0, 1000.0],
+                             "battery_wh": [150.0, 160.0], "wh_per_km": [150.0, 160.0]})
+    seen = []
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig",
+                        lambda fig, path, **kw: seen.append(fig.axes[0].get_xlabel()))
+    sw.energy_figure(vehicles, runs, axis, tmp_path / "f.png")
+    assert seen == [label]

@@ -167,19 +167,28 @@ def figure_savings(summary, path: Path) -> None:
     _save(fig, path)
 
 
+#: The width that index.html gives a figure: the page's max-width less its padding (STYLE). [px]
+HTML_IMAGE_WIDTH_PX = 1200 - 2 * 13
+#: Text of the routes map [pt]: at the figures' 110 dpi, 9 pt are 14 px high (the map
+#: is at most HTML_IMAGE_WIDTH_PX wide, so index.html shows it unscaled).
+ROUTE_MAP_FONT_PT = 9
+#: Panels side by side in the routes map (more go into further rows).
+ROUTE_MAP_COLUMNS = 2
+
+
 def figure_routes(graph, routes: dict, pair_ids: list, path: Path) -> None:
     """The network coloured by elevation, with each OD pair's shortest and eco routes."""
     plt = _plt()
     from matplotlib.collections import LineCollection
 
     n = len(pair_ids)
-    cols = min(n, 4)
+    cols = min(n, ROUTE_MAP_COLUMNS)
     rows = int(math.ceil(n / cols))
     # panels in the network's aspect ratio (equal axes), so that none is squeezed
     xy = np.vstack(graph.edge_xy)
     span = np.ptp(xy, axis=0)
     aspect = float(np.clip(span[1] / span[0], 0.3, 3.0)) if span[0] > 0 else 1.0
-    fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols + 1.4, (3.4 * aspect + 0.6) * rows + 0.4),
+    fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols + 1.4, (4.6 * aspect + 0.6) * rows + 0.6),
                              squeeze=False, layout="constrained")
     z = 0.5 * (graph.z_start_m + graph.z_end_m)
     norm = plt.Normalize(float(z.min()), float(z.max()) if z.max() > z.min() else float(z.min()) + 1)
@@ -198,24 +207,36 @@ def figure_routes(graph, routes: dict, pair_ids: list, path: Path) -> None:
                 continue
             pts = np.vstack([graph.edge_xy[graph.code_of[e]] for e in edges])
             ax.plot(pts[:, 0], pts[:, 1], color=color, lw=width, ls=ls, label=s)
-        first = graph.edge_xy[graph.code_of[routes[(od, "_from")]]][0] if (od, "_from") in routes else None
-        if first is not None:
-            ax.plot(*first, "o", color="black", ms=5)
-        ax.set_title(od, fontsize=9)
+        _mark_ends(ax, graph, routes, od)
+        ax.set_title(od, fontsize=ROUTE_MAP_FONT_PT + 1)
         ax.set_aspect("equal", adjustable="box")
         ax.autoscale_view()
-        ax.set_xlabel("x [m]", fontsize=7)
-        ax.set_ylabel("y [m]", fontsize=7)
-        ax.tick_params(labelsize=6)
-        if k == 0:
-            ax.legend(fontsize=6, loc="lower right")
+        ax.set_xlabel("x [m]", fontsize=ROUTE_MAP_FONT_PT)
+        ax.set_ylabel("y [m]", fontsize=ROUTE_MAP_FONT_PT)
+        ax.tick_params(labelsize=ROUTE_MAP_FONT_PT)
     for k in range(n, rows * cols):
         axes[k // cols, k % cols].axis("off")
     if lc is not None:
         cbar = fig.colorbar(lc, ax=axes.ravel().tolist(), shrink=0.7)
-        cbar.set_label("road elevation [m]")
-    fig.suptitle("most frequent route per strategy (dot: origin)", fontsize=10)
+        cbar.set_label("road elevation [m]", fontsize=ROUTE_MAP_FONT_PT)
+        cbar.ax.tick_params(labelsize=ROUTE_MAP_FONT_PT)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    # one legend for every panel, above them, where it hides no route
+    fig.legend(handles, labels, loc="outside upper center", ncol=max(len(handles), 1),
+               fontsize=ROUTE_MAP_FONT_PT, frameon=False,
+               title="most frequent route per strategy", title_fontsize=ROUTE_MAP_FONT_PT + 2)
     _save(fig, path)
+
+
+def _mark_ends(ax, graph, routes: dict, od: str) -> None:
+    """The origin (circle, the start of its edge) and the destination (square, the end
+    of its edge) of an OD pair."""
+    for key, end, marker, label in (("_from", 0, "o", "origin"), ("_to", -1, "s", "destination")):
+        edge = routes.get((od, key))
+        if edge is not None:
+            x, y = graph.edge_xy[graph.code_of[edge]][end]
+            ax.plot([x], [y], marker, color="black", mfc="white" if key == "_to" else "black",
+                    mew=1.5, ms=8, ls="none", label=label, zorder=5)
 
 
 def _mode_routes(trips, pairs) -> dict:
@@ -224,6 +245,7 @@ def _mode_routes(trips, pairs) -> dict:
         return routes
     for p in pairs:
         routes[(p.id, "_from")] = p.from_edge
+        routes[(p.id, "_to")] = p.to_edge
         for s, sub in trips[trips["od"] == p.id].groupby("strategy"):
             counts = sub["route"].value_counts()
             best = sorted(counts[counts == counts.max()].index)[0]
@@ -323,6 +345,21 @@ STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0
          "img{max-width:100%}")
 
 
+#: The strategies that route on costs measured in the running simulation.
+MEASURED_STRATEGIES = ("fastest", "eco-dynamic")
+
+
+def _routing_section(routing) -> list[str]:
+    """The "Routing on measured costs" part of index.html; none when no strategy that
+    routes on measured costs ran (its counts would all be zeros)."""
+    if routing.empty or not routing["strategy"].isin(MEASURED_STRATEGIES).any():
+        return []
+    return ["<h2>Routing on measured costs</h2>",
+            "<p>Reduced arc costs c − (φ(to) − φ(from)) below zero were clamped to zero; the "
+            "static costs never need it (see roadload.routing.router).</p>",
+            _table(routing, ROUTING_COLUMNS)]
+
+
 def write_html(path: Path, title: str, settings: dict, summary, headline, routing, notes,
                warnings=()) -> None:
     head_cols = [c for c in HTML_COLUMNS if c[0] != "OD pair"]
@@ -355,10 +392,7 @@ def write_html(path: Path, title: str, settings: dict, summary, headline, routin
              "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>",
              "<p><img src='routes_map.png' alt='routes over the network, coloured by elevation'></p>",
              "<h2>Per OD pair</h2>", _table(summary, pair_cols) if not summary.empty else "<p>none</p>",
-             "<h2>Routing on measured costs</h2>",
-             "<p>Reduced arc costs c − (φ(to) − φ(from)) below zero were clamped to zero; the "
-             "static costs never need it (see roadload.routing.router).</p>",
-             _table(routing, ROUTING_COLUMNS) if not routing.empty else "<p>none</p>",
+             *_routing_section(routing),
              "<h2>Tables</h2><ul>" + "".join(
                  f"<li><a href='{n}'>{n}</a></li>" for n in
                  ("summary.csv", "headline.csv", "routing.csv", "trips.csv", "compare.json",

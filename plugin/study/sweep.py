@@ -265,6 +265,44 @@ def tables(sweep: Sweep, results: dict, status: dict, errors: dict):
     return vehicles, runs
 
 
+#: Units of SUMO's numeric vType attributes that a sweep may vary (SUMO's documentation,
+#: Definition_of_Vehicles,_Vehicle_Types,_and_Routes: "vType attributes"); the
+#: parameters' units are those of roadload.io.vtypes' tables.
+SUMO_ATTRIBUTE_UNITS = {
+    "mass": "kg", "length": "m", "minGap": "m", "width": "m", "height": "m",
+    "maxSpeed": "m/s", "desiredMaxSpeed": "m/s", "maxSpeedLat": "m/s", "minGapLat": "m",
+    "accel": "m/s²", "decel": "m/s²", "apparentDecel": "m/s²", "emergencyDecel": "m/s²",
+    "tau": "s", "actionStepLength": "s", "startupDelay": "s", "boardingDuration": "s",
+    "loadingDuration": "s", "carriageLength": "m", "locomotiveLength": "m",
+    "carriageGap": "m", "sigma": "-", "speedFactor": "-", "speedDev": "-",
+}
+#: Units of the [settings] axes (their names carry them, as the command's options do).
+SETTING_UNITS = {"wind_speed_mps": "m/s", "wind_from_deg": "°", "temperature_c": "°C",
+                 "pressure_pa": "Pa", "air_density_kgpm3": "kg/m³", "altitude_m": "m"}
+
+
+def axis_unit(axis: str) -> str | None:
+    """The unit of a sweep axis (``vtype.mass`` -> ``kg``), None where it has none
+    (a seed, a name) or is dimensionless."""
+    from roadload.io import vtypes as vt
+
+    if axis in SETTING_UNITS:
+        return SETTING_UNITS[axis]
+    if not axis.startswith("vtype."):
+        return None
+    key = axis[len("vtype."):]
+    units = {**{k: p.unit for p in vt.PARAMETERS + vt.MMPEVEM_PARAMETERS
+                for k in (p.key, *p.old_keys)}, **SUMO_ATTRIBUTE_UNITS}
+    unit = units.get(key)
+    return None if unit in (None, "-") else unit
+
+
+def axis_label(axis: str) -> str:
+    """An axis name with its unit, for the figures: ``vtype.mass [kg]``."""
+    unit = axis_unit(axis)
+    return f"{axis} [{unit}]" if unit else axis
+
+
 def energy_figure(vehicles, runs, axis: str, path: Path) -> None:
     """Energy per km against one axis: the fleet's, each run's, and the vehicles' spread."""
     import matplotlib
@@ -290,7 +328,7 @@ def energy_figure(vehicles, runs, axis: str, path: Path) -> None:
             label="each run (fleet)")
     ax.plot(x, fleet, "-o", color="tab:blue", lw=2, label="all runs (fleet)")
     others = [a for a in runs.columns[2:runs.columns.get_loc("status")] if a != axis]
-    ax.set_xlabel(axis)
+    ax.set_xlabel(axis_label(axis))
     ax.set_ylabel("battery energy per km [Wh/km]")
     ax.set_title(f"Energy per km against {axis}"
                  + (f"\n(over {', '.join(others)})" if others else ""), fontsize=10)
