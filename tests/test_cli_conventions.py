@@ -106,6 +106,17 @@ def test_global_flags_work_after_the_sub_command(tmp_path):
     # before the sub-command as before
     before = cli("-q", "run", cfg, "--out", tmp_path / "c", "--no-figures")
     assert before.returncode == 0 and before.stderr == ""
+    version = cli("run", "--version")
+    assert version.returncode == 0 and version.stdout.startswith("sumo-roadload ")
+
+
+@pytest.mark.parametrize("command", ["run", "compare", "sweep"])
+def test_the_help_tells_of_sumo_s_options_and_of_sigint(command):
+    r = cli(command, "--help")
+    assert r.returncode == 0
+    text = " ".join(r.stdout.split())
+    assert "Options after -- are SUMO's" in text
+    assert "started with SIGINT ignored" in text and "kill -INT" in text
 
 
 # ------------------------------------------------------------------ SIGINT in the background

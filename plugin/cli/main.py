@@ -9,7 +9,7 @@ functions, sumolib-style:
 A :class:`roadload.errors.UserError` anywhere becomes one line on stderr and exit code 2;
 Ctrl-C exits with 130. Other exceptions are bugs and keep their tracebacks.
 
-The global flags (``-v``, ``-q``) go before or after the sub-command. Everything after
+The global flags (``--version``, ``-v``, ``-q``) go before or after the sub-command. Everything after
 the first ``--`` is SUMO's (``roadload run CFG -- --time-to-teleport 100``): it is
 handed to the sub-command as ``options.sumo_args``, for those whose module sets
 ``SUMO_OPTIONS = True`` (the commands that start SUMO); the others refuse it.
@@ -54,7 +54,6 @@ def get_parser(command: str | None = None) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="roadload",
         description="Road-load energy model for electric vehicles in SUMO traffic simulations.")
-    parser.add_argument("--version", action="version", version=f"sumo-roadload {__version__}")
     _global_flags(parser, None)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, (module_name, help_) in COMMANDS.items():
@@ -70,10 +69,11 @@ def get_parser(command: str | None = None) -> argparse.ArgumentParser:
 
 
 def _global_flags(parser, default) -> None:
-    """``-v`` and ``-q`` on the top-level parser and again on the sub-command's, so that
-    they work after it too (the sub-command's default is SUPPRESS: it leaves a flag given
+    """``--version``, ``-v`` and ``-q`` on the top-level parser and again on the
+    sub-command's, so that they work after it too (the sub-command's default is SUPPRESS: it leaves a flag given
     before the sub-command as it is)."""
     kw = {} if default is None else {"default": default}
+    parser.add_argument("--version", action="version", version=f"sumo-roadload {__version__}")
     parser.add_argument("-v", "--verbose", action="store_true", help="log more detail", **kw)
     parser.add_argument("-q", "--quiet", action="store_true", help="only warnings and errors",
                         **kw)
