@@ -1,5 +1,5 @@
-"""The command line as SUMO users know it (issue 27): SUMO's options after ``--``, the
-global flags anywhere, and SIGINT in a background job.
+"""The command line as SUMO users know it (issue 27): SUMO's options after ``--`` and
+the global flags anywhere (SIGINT in a background job: tests/test_run_cli.py).
 
 Every test here runs ``roadload`` in a fresh process, as a user does.
 """
@@ -7,15 +7,11 @@ Every test here runs ``roadload`` in a fresh process, as a user does.
 from __future__ import annotations
 
 import json
-import signal
-import subprocess
-import sys
-import time
 import xml.etree.ElementTree as ET
 
 import pytest
 
-from sumo_builders import HILLTOWN_TEST, cli, hill_scenario, routes_xml
+from sumo_builders import HILLTOWN_TEST, cli, hill_scenario
 
 pytestmark = pytest.mark.sumo
 
@@ -117,34 +113,3 @@ def test_the_help_tells_of_sumo_s_options_and_of_sigint(command):
     text = " ".join(r.stdout.split())
     assert "Options after -- are SUMO's" in text
     assert "started with SIGINT ignored" in text and "kill -INT" in text
-
-
-# ------------------------------------------------------------------ SIGINT in the background
-def test_run_started_with_sigint_ignored_still_stops_cleanly_on_sigint(tmp_path):
-    """A background job of a non-interactive shell starts with SIGINT ignored (inherited
-    SIG_IGN); ``kill -INT`` stops ``roadload run`` all the same, with its partial report."""
-    routes = routes_xml(0).replace('    <vehicle id="car0" type="ice" route="r" depart="3"/>\n', "")
-    routes = routes.replace("</routes>", '    <flow id="f" type="ev" route="r" begin="0" '
-                            'end="1000000" period="4"/>\n</routes>')
-    steps = tmp_path / "steps.xml"
-    cfg = hill_scenario(tmp_path, routes=routes, extra_config=(
-        f'    <output>\n        <summary-output value="{steps}"/>\n    </output>\n'))
-    out = tmp_path / "out"
-    p = subprocess.Popen([sys.executable, "-m", "roadload.cli.main", "-q", "run", str(cfg),
-                          "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
-    deadline = time.monotonic() + 120
-    while not (steps.is_file() and "<step " in steps.read_text(errors="replace")):
-        assert p.poll() is None and time.monotonic() < deadline, "the run never started stepping"
-        time.sleep(0.1)
-    time.sleep(0.5)
-    p.send_signal(signal.SIGINT)
-    try:
-        stdout, stderr = p.communicate(timeout=60)
-    finally:
-        p.kill()
-    assert p.returncode == 130, stderr
-    assert "PARTIAL" in stdout
-    assert json.loads((out / "summary.json").read_text())["status"] == "partial"
-    text = (out / "PARTIAL.txt").read_text()
-    assert "999999" not in text and "000000" not in text   # times for people

@@ -75,7 +75,11 @@ def test_duarouter_routes_on_the_edgedata(report):
     assert route.get("edges") == "AB BC CD DE"
 
 
-def test_ctrl_c_writes_a_partial_report(tmp_path):
+@pytest.mark.parametrize("started_ignoring_sigint", [False, True])
+def test_ctrl_c_writes_a_partial_report(tmp_path, started_ignoring_sigint):
+    """Ctrl-C (SIGINT) stops the run with a partial report; so does a SIGINT to a run that
+    was started with SIGINT ignored, as a non-interactive shell starts a background job
+    (inherited SIG_IGN, issue 27)."""
     routes = routes_xml(0).replace('    <vehicle id="car0" type="ice" route="r" depart="3"/>\n', "")
     routes = routes.replace("</routes>", '    <flow id="f" type="ev" route="r" begin="0" '
                             'end="1000000" period="4"/>\n</routes>')
@@ -88,14 +92,18 @@ def test_ctrl_c_writes_a_partial_report(tmp_path):
     out = tmp_path / "out"
     p = subprocess.Popen([sys.executable, "-m", "roadload.cli.main", "-q", "run", str(cfg),
                           "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
+                         text=True, preexec_fn=(lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+                         if started_ignoring_sigint else None)
     deadline = time.monotonic() + 120
     while not (steps.is_file() and "<step " in steps.read_text(errors="replace")):
         assert p.poll() is None and time.monotonic() < deadline, "the run never started stepping"
         time.sleep(0.1)
     time.sleep(0.5)
     p.send_signal(signal.SIGINT)
-    stdout, stderr = p.communicate(timeout=60)
+    try:
+        stdout, stderr = p.communicate(timeout=60)
+    finally:
+        p.kill()
     assert p.returncode == 130
     assert "PARTIAL" in stdout and "PARTIAL" in stderr
     summary = json.loads((out / "summary.json").read_text())
