@@ -511,3 +511,17 @@ def test_every_shipped_and_sumo_vehicle_passes_the_check():
         vtypes.resolve_vehicle(name)
     for name in vtypes.list_mmpevem_presets():
         vtypes.resolve_vehicle(name)
+
+
+def test_a_vtype_attribute_sumo_does_not_have_is_refused(tmp_path):
+    """SUMO 1.28 ignores an unknown vType attribute silently (checked with masss)."""
+    f = tmp_path / "ev.add.xml"
+    f.write_text('<additional>\n  <vType id="ev" emissionClass="Energy" masss="1700" '
+                 'speedFactor="1.1" tau="1" delta="4">\n'
+                 '    <param key="has.battery.device" value="true"/>\n  </vType>\n</additional>\n')
+    with pytest.raises(UserError, match=re.escape("attribute 'masss' is not a vType attribute of "
+                                                  "SUMO 1.28 (did you mean 'mass'?)")) as exc:
+        load_vtypes(f)
+    assert f"{f}:2" in str(exc.value)
+    f.write_text(f.read_text().replace(' masss="1700"', ""))   # delta: a car-following attribute
+    assert load_vtypes(f)["ev"].mass_kg == 1830.0

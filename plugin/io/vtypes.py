@@ -342,6 +342,11 @@ def params_from_sumo(vtype_id: str, attrs: dict, params: dict,
             check_param_key(k)
         except UserError as exc:
             raise UserError(f"parameter {exc}", where=where) from None
+    for k in sorted(attrs):
+        try:
+            check_attribute_key(k)
+        except UserError as exc:
+            raise UserError(f"attribute {exc}", where=where) from None
 
     values: dict[str, object] = {}
     given: dict[str, str] = {}  # field -> key it was read from
@@ -1007,6 +1012,18 @@ def vtype_key_kind(key: str) -> str:
     raise UserError(f"'{key}' is not a SUMO vType attribute, a parameter of SUMO's Energy "
                     "or MMPEVEM model, a device.* parameter or a roadload. parameter"
                     + (f" (did you mean '{close[0]}'?)" if close else ""))
+
+
+def check_attribute_key(key: str) -> None:
+    """Refuse a ``<vType>`` attribute that SUMO does not have (SUMO 1.28 ignores it
+    without a word: checked with ``masss="1700"``); the known ones are SUMO's schema's
+    (:func:`xsd_vtype_attributes`) and :data:`SUMO_VTYPE_ATTRIBUTES`."""
+    if key == "id" or key in SUMO_VTYPE_ATTRIBUTES:
+        return
+    known = xsd_vtype_attributes()
+    if known and key not in known:
+        raise UserError(f"'{key}' is not a vType attribute of SUMO 1.28"
+                        + _suggestion(key, known | SUMO_VTYPE_ATTRIBUTES))
 
 
 def xsd_vtype_attributes() -> frozenset:
