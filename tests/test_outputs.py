@@ -147,6 +147,28 @@ def test_replace_with_marker_leaves_only_the_new_files(tmp_path):
     assert (out / "report.json").read_text() == "new"
 
 
+def test_replace_keeps_the_entries_named_in_keep(tmp_path):
+    """compare's store of finished runs survives a new report, and a folder holding only
+    the store (a run killed before its first report) is not someone else's folder."""
+    out = tmp_path / "out"
+    (out / "store").mkdir(parents=True)
+    (out / "store" / "run1.parquet").write_text("run")
+    assert check_destination(out, marker="report.json", keep=("store",)) == out
+    with pytest.raises(UserError):
+        check_destination(out, marker="report.json")
+    for k in range(2):
+        with staged_dir(out, marker="report.json", keep=("store",)) as stage:
+            (stage / "report.json").write_text(f"new{k}")
+        assert listing(out) == ["report.json", "store"]
+        assert listing(out / "store") == ["run1.parquet"]
+    # a folder with other files besides a store is refused as before
+    other = tmp_path / "other"
+    (other / "store").mkdir(parents=True)
+    (other / "thesis.tex").write_text("mine")
+    with pytest.raises(UserError, match="is not an earlier output"):
+        check_destination(other, marker="report.json", keep=("store",))
+
+
 def test_replace_refuses_a_folder_that_is_not_an_earlier_output(tmp_path):
     out = tmp_path / "out"
     out.mkdir()
