@@ -9,10 +9,11 @@ functions, sumolib-style:
 A :class:`roadload.errors.UserError` anywhere becomes one line on stderr and exit code 2;
 Ctrl-C exits with 130. Other exceptions are bugs and keep their tracebacks.
 
-The global flags (``--version``, ``-v``, ``-q``) go before or after the sub-command. Everything after
-the first ``--`` is SUMO's (``roadload run CFG -- --time-to-teleport 100``): it is
-handed to the sub-command as ``options.sumo_args``, for those whose module sets
-``SUMO_OPTIONS = True`` (the commands that start SUMO); the others refuse it.
+The global flags (``--version``, ``-v``, ``-q``) go before or after the sub-command.
+Everything after the first ``--`` is SUMO's (``roadload run CFG -- --time-to-teleport
+100``): it is handed to the sub-command as ``options.sumo_args``, for those whose module
+sets ``SUMO_OPTIONS = True`` (the commands that start SUMO); the others refuse it. SIGINT
+stops every command, also one started with SIGINT ignored (:func:`_sigint_stops_the_command`).
 """
 
 from __future__ import annotations
@@ -70,8 +71,8 @@ def get_parser(command: str | None = None) -> argparse.ArgumentParser:
 
 def _global_flags(parser, default) -> None:
     """``--version``, ``-v`` and ``-q`` on the top-level parser and again on the
-    sub-command's, so that they work after it too (the sub-command's default is SUPPRESS: it leaves a flag given
-    before the sub-command as it is)."""
+    sub-command's, so that they work after it too (the sub-command's default is
+    SUPPRESS: it leaves a flag given before the sub-command as it is)."""
     kw = {} if default is None else {"default": default}
     parser.add_argument("--version", action="version", version=f"sumo-roadload {__version__}")
     parser.add_argument("-v", "--verbose", action="store_true", help="log more detail", **kw)

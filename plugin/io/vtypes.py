@@ -984,7 +984,8 @@ def check_param_key(key: str) -> None:
     if key in known:
         return
     ratio, best = max((1.0 if key.lower() == k.lower()
-                       else difflib.SequenceMatcher(None, key, k).ratio(), k) for k in sorted(known))
+                       else difflib.SequenceMatcher(None, key, k).ratio(), k)
+                      for k in sorted(known))
     if ratio >= TYPO_RATIO:
         raise UserError(f"'{key}' is not a parameter of SUMO's Energy or MMPEVEM model "
                         f"or of roadload (did you mean '{best}'?); SUMO would ignore it")
