@@ -507,10 +507,11 @@ def test_a_vtype_file_with_a_misspelt_device_parameter_is_one_line_naming_file_a
 
 
 def test_every_shipped_and_sumo_vehicle_passes_the_check():
-    for name in vtypes.list_presets():
-        vtypes.resolve_vehicle(name)
-    for name in vtypes.list_mmpevem_presets():
-        vtypes.resolve_vehicle(name)
+    try:
+        for name in vtypes.list_presets() + vtypes.list_mmpevem_presets():
+            vtypes.resolve_vehicle(name)
+    finally:
+        vtypes.reset_default_log()   # the defaults of these vTypes are logged once a process
 
 
 def test_a_vtype_attribute_sumo_does_not_have_is_refused(tmp_path):
