@@ -122,7 +122,7 @@ class RunTask:
     adaptation_steps: int
     stop_model: object
     backend: str
-    sumo_args: tuple = ()            # SUMO's own options (after roadload's)
+    sumo_args: tuple                 # SUMO's own options (after roadload's)
 
 
 @dataclass
