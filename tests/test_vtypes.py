@@ -461,11 +461,22 @@ def test_the_device_options_are_those_of_the_installed_sumo():
     assert {"battery", "rerouting", "emissions", "ssm", "taxi"} <= vtypes.SUMO_DEVICES
 
 
-def test_the_vtype_attributes_include_every_attribute_of_sumo_s_schema():
-    xsd = vtypes.xsd_vtype_attributes()
+def _schema_vtype_attributes() -> set:
+    """The attributes of <vType> in the installed SUMO's schema (vTypeBaseType, with the
+    car-following models' attributes)."""
+    x = "{http://www.w3.org/2001/XMLSchema}"
+    root = ET.parse(sumo_tools.sumo_home() / "data" / "xsd" / "types" / "route.xsd").getroot()
+    base = next(t for t in root.iter(f"{x}complexType") if t.get("name") == "vTypeBaseType")
+    return {a.get("name") for a in base.iter(f"{x}attribute")}
+
+
+def test_the_vtype_attributes_are_those_of_sumo_s_schema():
+    xsd = _schema_vtype_attributes()
     assert {"mass", "accel", "speedFactor", "tau", "delta", "lcStrategic"} <= xsd
+    assert vtypes.SUMO_SCHEMA_VTYPE_ATTRIBUTES == xsd - vtypes.SUMO_VTYPE_ATTRIBUTES
     for a in sorted(xsd - {"id"}):
         assert vtypes.vtype_key_kind(a) == "attr", a
+        vtypes.check_attribute_key(a)
 
 
 @pytest.mark.parametrize("key", ["device.battery.capacity", "device.battery.chargeLevel",

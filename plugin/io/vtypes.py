@@ -823,6 +823,30 @@ SUMO_VTYPE_ATTRIBUTES = frozenset("""
     lcOvertakeDeltaSpeedFactor
 """.split())
 
+#: The other attributes of ``<vType>`` in SUMO 1.28's schema (the eclipse-sumo wheel's
+#: data/xsd/types/route.xsd, ``vTypeBaseType``, with every car-following model's;
+#: tests/test_vtypes.py holds the two sets to the installed schema).
+SUMO_SCHEMA_VTYPE_ATTRIBUTES = frozenset("""
+    Mbegin Mflatness adaptFactor adaptTime apProb applyDriverState c1 cc1 cc2 cc3 cc4 cc5
+    cc6 cc7 cc8 cc9 ccAccel ccDecel ccoolness collisionAvoidanceGainGap
+    collisionAvoidanceGainGapDot collisionAvoidanceGainSpace collisionAvoidanceGainSpeed
+    collisionAvoidanceOverride constSpacing curveIntegration curveResistance delta
+    desAccelProfile epsilonacc estimation flatbedD flatbedH flatbedKa flatbedKp flatbedKv
+    gapClosingControlGainGap gapClosingControlGainGapDot gapClosingControlGainSpace
+    gapClosingControlGainSpeed gapControlGainGap gapControlGainGapDot gapControlGainSpace
+    gapControlGainSpeed hasDriverState jerkmax k kp lambda lanesCount lcContRight
+    lcCooperativeHelpThreshold lcCooperativeHelpTime lcCooperativeMinSpeed
+    lcMaxDistLatStanding lcSpeedGainRemainTime lcSpeedGainUrgency lcStrategicLookahead
+    maneuverAngleTimes massFactor maxPower maxTraction maxvehpreview omegaN phi ploegH
+    ploegKd ploegKp refId resCoef_constant resCoef_linear resCoef_quadratic resistanceTable
+    roeckl_numerator roeckl_numerator_sharp roeckl_offset roeckl_offset_sharp
+    roeckl_sharp_radius security sigmaStep sigmaerror sigmagap sigmaleader speedControlGain
+    speedControlGainCACC speedControlMinGap speedFactorPremature speedTable stepping
+    tPersDrive tPersEstimate taccmax tauCACCToACC tauEngine tauLast timeToTeleport
+    timeToTeleportBidi tmp1 tmp2 tmp3 tmp4 tmp5 tpreview tractionTable trainType treaction
+    vehdynamics xi
+""".split())
+
 #: ``<param>`` keys of SUMO's Energy and MMPEVEM models and its battery device
 #: (Models/Electric, Models/MMPEVEM, SUMO 1.28) besides those of :data:`PARAMETERS`.
 SUMO_ENERGY_PARAMS = frozenset("""
@@ -999,7 +1023,7 @@ def vtype_key_kind(key: str) -> str:
     (:data:`SUMO_ENERGY_PARAMS`), SUMO's device parameters (``device.*``, ``has.*``) and
     the ``roadload.`` keys.
     """
-    if key in SUMO_VTYPE_ATTRIBUTES or key in xsd_vtype_attributes():
+    if key in SUMO_VTYPE_ATTRIBUTES or key in SUMO_SCHEMA_VTYPE_ATTRIBUTES:
         return "attr"
     if key.startswith((PREFIX, *SUMO_PARAM_PREFIXES)):
         check_param_key(key)
@@ -1008,7 +1032,7 @@ def vtype_key_kind(key: str) -> str:
         return "param"
     import difflib
 
-    known = sorted(SUMO_VTYPE_ATTRIBUTES | xsd_vtype_attributes() | model_param_keys())
+    known = sorted(SUMO_VTYPE_ATTRIBUTES | SUMO_SCHEMA_VTYPE_ATTRIBUTES | model_param_keys())
     close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
     raise UserError(f"'{key}' is not a SUMO vType attribute, a parameter of SUMO's Energy "
                     "or MMPEVEM model, a device.* parameter or a roadload. parameter"
@@ -1017,38 +1041,11 @@ def vtype_key_kind(key: str) -> str:
 
 def check_attribute_key(key: str) -> None:
     """Refuse a ``<vType>`` attribute that SUMO does not have (SUMO 1.28 ignores it
-    without a word: checked with ``masss="1700"``); the known ones are SUMO's schema's
-    (:func:`xsd_vtype_attributes`) and :data:`SUMO_VTYPE_ATTRIBUTES`."""
-    if key == "id" or key in SUMO_VTYPE_ATTRIBUTES:
-        return
-    known = xsd_vtype_attributes()
-    if known and key not in known:
-        raise UserError(f"'{key}' is not a vType attribute of SUMO 1.28"
-                        + _suggestion(key, known | SUMO_VTYPE_ATTRIBUTES))
-
-
-def xsd_vtype_attributes() -> frozenset:
-    """The attributes of ``<vType>`` in SUMO's schema (the wheel's
-    data/xsd/types/route.xsd, ``vTypeBaseType``: with those of every car-following
-    model), read once."""
-    global _XSD_ATTRIBUTES
-    if _XSD_ATTRIBUTES is None:
-        import xml.etree.ElementTree as ET
-
-        from roadload.io.sumo_tools import sumo_home
-
-        x = "{http://www.w3.org/2001/XMLSchema}"
-        try:
-            root = ET.parse(sumo_home() / "data" / "xsd" / "types" / "route.xsd").getroot()
-            base = next(t for t in root.iter(f"{x}complexType")
-                        if t.get("name") == "vTypeBaseType")
-            _XSD_ATTRIBUTES = frozenset(a.get("name") for a in base.iter(f"{x}attribute"))
-        except (OSError, ET.ParseError, StopIteration, UserError):
-            _XSD_ATTRIBUTES = frozenset()
-    return _XSD_ATTRIBUTES
-
-
-_XSD_ATTRIBUTES = None
+    without a word: checked with ``masss="1700"``); the known ones are
+    :data:`SUMO_VTYPE_ATTRIBUTES` and :data:`SUMO_SCHEMA_VTYPE_ATTRIBUTES`."""
+    known = SUMO_VTYPE_ATTRIBUTES | SUMO_SCHEMA_VTYPE_ATTRIBUTES
+    if key != "id" and key not in known:
+        raise UserError(f"'{key}' is not a vType attribute of SUMO 1.28" + _suggestion(key, known))
 
 
 def _energy_keys() -> frozenset:
