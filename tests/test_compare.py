@@ -158,6 +158,56 @@ def test_same_seed_gives_a_byte_identical_report(two_reports):
 
 
 @pytest.mark.sumo
+def test_ctrl_c_keeps_the_finished_runs_and_the_same_command_resumes(two_reports, tmp_path):
+    """Ctrl-C after some runs: exit 130, a report marked partial over the finished runs
+    (paired only where every strategy ran), the runs kept in store/; the same command
+    again runs only the others and writes the very report of an uninterrupted call."""
+    import signal
+    import sys
+    import time
+
+    out = tmp_path / "cmp"
+    args = ["compare", str(TEST_CFG), "--strategies", "shortest,eco-static,eco-dynamic",
+            "--replications", "2", "--jobs", "2", "--demand", "medium", "--seed", "7",
+            "--out", str(out)]
+    p = subprocess.Popen([sys.executable, "-m", "roadload.cli.main", "-q", *args],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 300
+    while not list((out / "store").glob("*.parquet")):
+        assert p.poll() is None and time.monotonic() < deadline, p.stderr.read()
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    try:
+        _, stderr = p.communicate(timeout=120)
+    finally:
+        p.kill()
+    assert p.returncode == 130, stderr
+    assert "Traceback" not in stderr and "PARTIAL" in stderr
+    stored = len(list((out / "store").glob("*.parquet")))
+    assert 1 <= stored < 6
+    doc = json.loads((out / "compare.json").read_text())
+    assert doc["status"] == "partial" and doc["runs_not_run"] == 6 - stored
+    assert doc["completion_warnings"][0].startswith("PARTIAL REPORT")
+    assert "PARTIAL REPORT" in (out / "PARTIAL.txt").read_text()
+    assert "PARTIAL REPORT" in (out / "index.html").read_text()
+    trips = pd.read_csv(out / "trips.csv")
+    runs = trips.groupby(["replication", "strategy"]).size()
+    assert len(runs) == stored
+    # paired: only in a replication that every strategy finished
+    full = {r for r, n in trips.groupby("replication")["strategy"].nunique().items() if n == 3}
+    assert set(trips.loc[trips["paired"], "replication"]) <= full
+    # the same command again: the stored runs are not run again; the whole report
+    code = cli.main(["-q", *args])
+    assert code == 0
+    assert not (out / "PARTIAL.txt").exists()
+    assert json.loads((out / "compare.json").read_text())["status"] == "complete"
+    for n in ("trips.csv", "summary.csv", "headline.csv", "routing.csv", "index.html",
+              "compare.json", "energy_vs_time.png", "savings_by_od.png", "routes_map.png"):
+        assert (out / n).read_bytes() == (two_reports[0] / n).read_bytes(), n
+    assert len(list((out / "store").glob("*.parquet"))) == 6
+
+
+@pytest.mark.sumo
 def test_report_contents_and_no_invented_savings(two_reports):
     out = two_reports[0]
     trips = pd.read_csv(out / "trips.csv")
@@ -356,3 +406,85 @@ def test_json_on_stdout_and_nothing_else_with_a_verbose_configuration(tmp_path, 
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["headline"]
     assert (tmp_path / "cmp" / "sumo.log").read_text().count("Loading net-file") == 2
+
+
+def test_a_stored_run_is_keyed_by_its_task_and_the_contents_of_its_files(tmp_path):
+    import shutil
+
+    from roadload.compare.engine import _input_files, task_key
+
+    for f in HILLTOWN.iterdir():
+        if f.suffix == ".xml" or f.suffix == ".sumocfg":
+            shutil.copy(f, tmp_path / f.name)
+    cfg = tmp_path / TEST_CFG.name
+    opts = CompareOptions(config=str(cfg), replications=2, strategies=("shortest", "eco-static"))
+    p = plan(opts)
+    keys = [task_key(t, _input_files(p)) for t in p.tasks]
+    assert len(set(keys)) == 4
+    # the same task in another plan (one more replication) has the same key
+    q = plan(CompareOptions(config=str(cfg), replications=3, strategies=("shortest", "eco-static")))
+    assert [task_key(t, _input_files(q)) for t in q.tasks[:4]] == keys
+    # a route file changed: every run is another run
+    route = tmp_path / "background_medium.rou.xml"
+    route.write_text(route.read_text() + "<!-- changed -->\n")
+    assert not set(task_key(t, _input_files(p)) for t in p.tasks) & set(keys)
+
+
+def test_the_routes_map_is_legible_in_index_html_and_marks_origin_and_destination(monkeypatch, tmp_path):
+    """Eight OD pairs, as on the city: every text of routes_map.png is at least 10 px high
+    at the width index.html shows it; each panel marks its origin and its destination."""
+    from roadload.compare import report
+    from roadload.io.net import road_graph
+    from roadload.routing import router as routing
+
+    p = plan(CompareOptions(config=str(TEST_CFG), replications=1, strategies=("shortest",)))
+    graph = road_graph(p.net_file)
+    r = routing.Router(graph, "passenger")
+    routes, ids = {}, []
+    for k in range(8):
+        q = p.pairs[k % len(p.pairs)]
+        od = f"{q.id}-{k}"
+        ids.append(od)
+        routes[(od, "_from")], routes[(od, "_to")] = q.from_edge, q.to_edge
+        routes[(od, "shortest")] = r.route(q.from_edge, q.to_edge, routing.length_costs(graph)).edges
+    saved = {}
+    monkeypatch.setattr(report, "_save", lambda fig, path: saved.setdefault("fig", fig))
+    report.figure_routes(graph, routes, ids, tmp_path / "routes_map.png")
+    fig = saved["fig"]
+    dpi = 110                                   # report._save
+    scale = min(1.0, report.HTML_IMAGE_WIDTH_PX / (fig.get_figwidth() * dpi))
+    px = lambda t: t.get_fontsize() * dpi / 72 * scale  # noqa: E731
+    texts = []
+    for ax in fig.axes:
+        texts += [t for t in ax.get_xticklabels() + ax.get_yticklabels() if t.get_text()]
+        legend = ax.get_legend()
+        if legend is not None:
+            texts += legend.get_texts()
+    for legend in fig.legends:
+        texts += legend.get_texts()
+    assert len(texts) > 20 and "destination" in [t.get_text() for t in texts]
+    assert min(px(t) for t in texts) >= 10
+    panels = [ax for ax in fig.axes if ax.get_title() in ids]
+    assert len(panels) == 8
+    for ax, od in zip(panels, ids):
+        ends = {line.get_marker(): tuple(line.get_xydata()[0]) for line in ax.get_lines()
+                if line.get_marker() in ("o", "s")}
+        q = p.pairs[ids.index(od) % len(p.pairs)]
+        assert ends["o"] == pytest.approx(tuple(graph.edge_xy[graph.code_of[q.from_edge]][0]))
+        assert ends["s"] == pytest.approx(tuple(graph.edge_xy[graph.code_of[q.to_edge]][-1]))
+
+
+def test_the_measured_costs_section_only_when_a_strategy_routed_on_them():
+    from roadload.compare.report import _routing_section
+
+    rows = [{"demand": "", "strategy": s, "runs": 1, "routings": 8} for s in ("shortest", "eco-static")]
+    assert _routing_section(pd.DataFrame(rows)) == []
+    rows.append({"demand": "", "strategy": "eco-dynamic", "runs": 1, "routings": 8})
+    assert "Routing on measured costs" in "".join(_routing_section(pd.DataFrame(rows)))
+
+
+@pytest.mark.sumo
+def test_index_html_leaves_out_the_measured_costs_without_a_dynamic_strategy(past_the_end, two_reports):
+    on, _ = past_the_end                        # shortest and eco-static
+    assert "Routing on measured costs" not in (on / "index.html").read_text()
+    assert "Routing on measured costs" in (two_reports[0] / "index.html").read_text()

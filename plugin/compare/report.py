@@ -29,6 +29,13 @@ an earlier one as a whole, and a folder holding anything else is refused:
 ``sumo.log``
     SUMO's messages of every run.
 ``energy_vs_time.png``, ``savings_by_od.png``, ``routes_map.png``, ``index.html``
+``PARTIAL.txt``
+    Only after a Ctrl-C: the tables cover the runs that finished (``compare.json`` says
+    ``"status": "partial"`` and ``runs_not_run``), paired as always over the strategies
+    compared, so a replication with a strategy not run has no paired trips.
+``store/``
+    Every finished run (:mod:`roadload.study.store`), kept when a new report replaces
+    the old one: the same command again runs only the runs not stored.
 
 Nothing in these files but ``sumo.log`` (where SUMO may write its own timings)
 depends on the wall clock, so runs with the same inputs and seed give byte-identical
@@ -46,6 +53,7 @@ from pathlib import Path
 import numpy as np
 
 from roadload.io.outputs import staged_dir
+from roadload.study.store import STORE
 
 log = logging.getLogger(__name__)
 
@@ -159,19 +167,28 @@ def figure_savings(summary, path: Path) -> None:
     _save(fig, path)
 
 
+#: The width that index.html gives a figure: the page's max-width less its padding (STYLE). [px]
+HTML_IMAGE_WIDTH_PX = 1200 - 2 * 13
+#: Text of the routes map [pt]: at the figures' 110 dpi, 9 pt are 14 px high (the map
+#: is at most HTML_IMAGE_WIDTH_PX wide, so index.html shows it unscaled).
+ROUTE_MAP_FONT_PT = 9
+#: Panels side by side in the routes map (more go into further rows).
+ROUTE_MAP_COLUMNS = 2
+
+
 def figure_routes(graph, routes: dict, pair_ids: list, path: Path) -> None:
     """The network coloured by elevation, with each OD pair's shortest and eco routes."""
     plt = _plt()
     from matplotlib.collections import LineCollection
 
     n = len(pair_ids)
-    cols = min(n, 4)
+    cols = min(n, ROUTE_MAP_COLUMNS)
     rows = int(math.ceil(n / cols))
     # panels in the network's aspect ratio (equal axes), so that none is squeezed
     xy = np.vstack(graph.edge_xy)
     span = np.ptp(xy, axis=0)
     aspect = float(np.clip(span[1] / span[0], 0.3, 3.0)) if span[0] > 0 else 1.0
-    fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols + 1.4, (3.4 * aspect + 0.6) * rows + 0.4),
+    fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols + 1.4, (4.6 * aspect + 0.6) * rows + 0.6),
                              squeeze=False, layout="constrained")
     z = 0.5 * (graph.z_start_m + graph.z_end_m)
     norm = plt.Normalize(float(z.min()), float(z.max()) if z.max() > z.min() else float(z.min()) + 1)
@@ -190,24 +207,36 @@ def figure_routes(graph, routes: dict, pair_ids: list, path: Path) -> None:
                 continue
             pts = np.vstack([graph.edge_xy[graph.code_of[e]] for e in edges])
             ax.plot(pts[:, 0], pts[:, 1], color=color, lw=width, ls=ls, label=s)
-        first = graph.edge_xy[graph.code_of[routes[(od, "_from")]]][0] if (od, "_from") in routes else None
-        if first is not None:
-            ax.plot(*first, "o", color="black", ms=5)
-        ax.set_title(od, fontsize=9)
+        _mark_ends(ax, graph, routes, od)
+        ax.set_title(od, fontsize=ROUTE_MAP_FONT_PT + 1)
         ax.set_aspect("equal", adjustable="box")
         ax.autoscale_view()
-        ax.set_xlabel("x [m]", fontsize=7)
-        ax.set_ylabel("y [m]", fontsize=7)
-        ax.tick_params(labelsize=6)
-        if k == 0:
-            ax.legend(fontsize=6, loc="lower right")
+        ax.set_xlabel("x [m]", fontsize=ROUTE_MAP_FONT_PT)
+        ax.set_ylabel("y [m]", fontsize=ROUTE_MAP_FONT_PT)
+        ax.tick_params(labelsize=ROUTE_MAP_FONT_PT)
     for k in range(n, rows * cols):
         axes[k // cols, k % cols].axis("off")
     if lc is not None:
         cbar = fig.colorbar(lc, ax=axes.ravel().tolist(), shrink=0.7)
-        cbar.set_label("road elevation [m]")
-    fig.suptitle("most frequent route per strategy (dot: origin)", fontsize=10)
+        cbar.set_label("road elevation [m]", fontsize=ROUTE_MAP_FONT_PT)
+        cbar.ax.tick_params(labelsize=ROUTE_MAP_FONT_PT)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    # one legend for every panel, above them, where it hides no route
+    fig.legend(handles, labels, loc="outside upper center", ncol=max(len(handles), 1),
+               fontsize=ROUTE_MAP_FONT_PT, frameon=False,
+               title="most frequent route per strategy", title_fontsize=ROUTE_MAP_FONT_PT + 2)
     _save(fig, path)
+
+
+def _mark_ends(ax, graph, routes: dict, od: str) -> None:
+    """The origin (circle, the start of its edge) and the destination (square, the end
+    of its edge) of an OD pair."""
+    for key, end, marker, label in (("_from", 0, "o", "origin"), ("_to", -1, "s", "destination")):
+        edge = routes.get((od, key))
+        if edge is not None:
+            x, y = graph.edge_xy[graph.code_of[edge]][end]
+            ax.plot([x], [y], marker, color="black", mfc="white" if key == "_to" else "black",
+                    mew=1.5, ms=8, ls="none", label=label, zorder=5)
 
 
 def _mode_routes(trips, pairs) -> dict:
@@ -216,6 +245,7 @@ def _mode_routes(trips, pairs) -> dict:
         return routes
     for p in pairs:
         routes[(p.id, "_from")] = p.from_edge
+        routes[(p.id, "_to")] = p.to_edge
         for s, sub in trips[trips["od"] == p.id].groupby("strategy"):
             counts = sub["route"].value_counts()
             best = sorted(counts[counts == counts.max()].index)[0]
@@ -315,6 +345,21 @@ STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0
          "img{max-width:100%}")
 
 
+#: The strategies that route on costs measured in the running simulation.
+MEASURED_STRATEGIES = ("fastest", "eco-dynamic")
+
+
+def _routing_section(routing) -> list[str]:
+    """The "Routing on measured costs" part of index.html; none when no strategy that
+    routes on measured costs ran (its counts would all be zeros)."""
+    if routing.empty or not routing["strategy"].isin(MEASURED_STRATEGIES).any():
+        return []
+    return ["<h2>Routing on measured costs</h2>",
+            "<p>Reduced arc costs c − (φ(to) − φ(from)) below zero were clamped to zero; the "
+            "static costs never need it (see roadload.routing.router).</p>",
+            _table(routing, ROUTING_COLUMNS)]
+
+
 def write_html(path: Path, title: str, settings: dict, summary, headline, routing, notes,
                warnings=()) -> None:
     head_cols = [c for c in HTML_COLUMNS if c[0] != "OD pair"]
@@ -347,10 +392,7 @@ def write_html(path: Path, title: str, settings: dict, summary, headline, routin
              "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>",
              "<p><img src='routes_map.png' alt='routes over the network, coloured by elevation'></p>",
              "<h2>Per OD pair</h2>", _table(summary, pair_cols) if not summary.empty else "<p>none</p>",
-             "<h2>Routing on measured costs</h2>",
-             "<p>Reduced arc costs c − (φ(to) − φ(from)) below zero were clamped to zero; the "
-             "static costs never need it (see roadload.routing.router).</p>",
-             _table(routing, ROUTING_COLUMNS) if not routing.empty else "<p>none</p>",
+             *_routing_section(routing),
              "<h2>Tables</h2><ul>" + "".join(
                  f"<li><a href='{n}'>{n}</a></li>" for n in
                  ("summary.csv", "headline.csv", "routing.csv", "trips.csv", "compare.json",
@@ -368,6 +410,24 @@ def sumo_log_text(result) -> str:
                      f"{task.replication} (seed {task.seed}), strategy {task.strategy} ====\n")
         parts.append(text if not text or text.endswith("\n") else text + "\n")
     return "".join(parts)
+
+
+def completion_status(result) -> dict:
+    """``status`` (complete or partial: interrupted) and ``runs_not_run`` of compare.json."""
+    return {"status": "partial" if getattr(result, "interrupted", False) else "complete",
+            "runs_not_run": int(getattr(result, "runs_not_run", 0))}
+
+
+def partial_warning(result) -> list[str]:
+    """The line that marks a report over an interrupted comparison (none otherwise)."""
+    if not getattr(result, "interrupted", False):
+        return []
+    n = len(result.plan.tasks)
+    return [f"PARTIAL REPORT: interrupted with {n - result.runs_not_run} of {n} runs finished. "
+            "The tables cover those runs only; a trip is paired only when it completed under "
+            "every strategy of its replication, so a replication with a strategy not run "
+            "has no paired trips. The same command again runs the others (the finished ones "
+            "are kept in store/) and writes the whole report."]
 
 
 def write_report(result, out_dir: Path) -> dict:
@@ -397,8 +457,8 @@ def write_report(result, out_dir: Path) -> dict:
         "runs that did not complete": result.partial_runs,
     }
     notes = headline_text(headline)
-    warnings = completion_warnings(headline)
-    with staged_dir(out_dir, marker=REPORT_MARKER, flag="--out") as tmp:
+    warnings = partial_warning(result) + completion_warnings(headline)
+    with staged_dir(out_dir, marker=REPORT_MARKER, flag="--out", keep=(STORE,)) as tmp:
         trips.to_csv(tmp / "trips.csv", index=False, float_format=FLOAT_FORMAT)
         summary.to_csv(tmp / "summary.csv", index=False, float_format=FLOAT_FORMAT)
         headline.to_csv(tmp / "headline.csv", index=False, float_format=FLOAT_FORMAT)
@@ -407,6 +467,9 @@ def write_report(result, out_dir: Path) -> dict:
         doc = {"settings": {k: _clean(v) for k, v in settings.items()}, "headline_notes": notes,
                "completion_warnings": warnings,
                "headline": _records(headline), "summary": _records(summary), "routing": _records(routing)}
+        doc.update(completion_status(result))
+        if doc["status"] == "partial":
+            (tmp / "PARTIAL.txt").write_text(warnings[0] + "\n")
         (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
         if not summary.empty:
             figure_energy_vs_time(summary, tmp / "energy_vs_time.png")

@@ -40,11 +40,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from roadload.errors import UserError
+from roadload.study import store
 from roadload.study.spec import Run, Sweep
 
 log = logging.getLogger(__name__)
 
-STORE = "store"
+STORE = store.STORE
 MARKER = "sweep.json"
 #: Vehicles shorter than this are left out of the per-vehicle spread (their Wh/km is noise).
 MIN_DISTANCE_M = 100.0
@@ -118,7 +119,7 @@ def simulate(run: Run) -> dict:
                 wind_from_deg=float(s.get("wind_from_deg", 0.0)),
                 grade_source=s.get("grade_source", "lanes"),
                 surfaces=bool(s.get("surfaces", True)) and not s.get("sumo_compat", False),
-                progress=False, log_path=Path(tmp) / "sumo.log"))
+                progress=False, log_path=Path(tmp) / "sumo.log", sumo_args=run.sumo_args))
         except UserError as exc:
             # the run's own copies are gone with it: name the files they were made from
             text = str(exc)
@@ -135,42 +136,16 @@ def simulate(run: Run) -> dict:
 
 
 # ------------------------------------------------------------------ the store
-def _store_path(out: Path, run: Run) -> Path:
-    return out / STORE / f"{run.key}.parquet"
-
-
 def store_result(out: Path, run: Run, value: dict, wall_s: float) -> None:
-    """Write a finished run into the store, atomically."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    from roadload.io.outputs import atomic_file
-
-    info = {"key": run.key, "axes": [[a, v] for a, v in run.axes], "wall_s": round(wall_s, 3),
+    """Write a finished run into the store (:mod:`roadload.study.store`), atomically."""
+    info = {"axes": [[a, v] for a, v in run.axes], "wall_s": round(wall_s, 3),
             "end_time_s": value["end_time_s"], "sumo_warnings": value["sumo_warnings"]}
-    table = pa.Table.from_pandas(value["vehicles"], preserve_index=False)
-    table = table.replace_schema_metadata({**(table.schema.metadata or {}),
-                                           META_KEY: json.dumps(info).encode()})
-    with atomic_file(_store_path(out, run), flag="--out") as tmp:
-        pq.write_table(table, tmp)
+    store.save(out, run.key, value["vehicles"], info, META_KEY)
 
 
 def load_result(out: Path, run: Run):
     """A stored run as (vehicles, info), or None if it is not stored (or unreadable)."""
-    import pyarrow.parquet as pq
-
-    path = _store_path(out, run)
-    if not path.is_file():
-        return None
-    try:
-        table = pq.read_table(path)
-        info = json.loads(table.schema.metadata[META_KEY])
-    except Exception as exc:  # noqa: BLE001 - a damaged file is run again
-        log.warning("%s: cannot read the stored run (%s); running it again", path, exc)
-        return None
-    if info.get("key") != run.key:
-        return None
-    return table.to_pandas(), info
+    return store.load(out, run.key, META_KEY)
 
 
 # ------------------------------------------------------------------ the sweep
@@ -290,6 +265,44 @@ def tables(sweep: Sweep, results: dict, status: dict, errors: dict):
     return vehicles, runs
 
 
+#: Units of SUMO's numeric vType attributes that a sweep may vary (SUMO's documentation,
+#: Definition_of_Vehicles,_Vehicle_Types,_and_Routes: "vType attributes"); the
+#: parameters' units are those of roadload.io.vtypes' tables.
+SUMO_ATTRIBUTE_UNITS = {
+    "mass": "kg", "length": "m", "minGap": "m", "width": "m", "height": "m",
+    "maxSpeed": "m/s", "desiredMaxSpeed": "m/s", "maxSpeedLat": "m/s", "minGapLat": "m",
+    "accel": "m/s²", "decel": "m/s²", "apparentDecel": "m/s²", "emergencyDecel": "m/s²",
+    "tau": "s", "actionStepLength": "s", "startupDelay": "s", "boardingDuration": "s",
+    "loadingDuration": "s", "carriageLength": "m", "locomotiveLength": "m",
+    "carriageGap": "m", "sigma": "-", "speedFactor": "-", "speedDev": "-",
+}
+#: Units of the [settings] axes (their names carry them, as the command's options do).
+SETTING_UNITS = {"wind_speed_mps": "m/s", "wind_from_deg": "°", "temperature_c": "°C",
+                 "pressure_pa": "Pa", "air_density_kgpm3": "kg/m³", "altitude_m": "m"}
+
+
+def axis_unit(axis: str) -> str | None:
+    """The unit of a sweep axis (``vtype.mass`` -> ``kg``), None where it has none
+    (a seed, a name) or is dimensionless."""
+    from roadload.io import vtypes as vt
+
+    if axis in SETTING_UNITS:
+        return SETTING_UNITS[axis]
+    if not axis.startswith("vtype."):
+        return None
+    key = axis[len("vtype."):]
+    units = {**{k: p.unit for p in vt.PARAMETERS + vt.MMPEVEM_PARAMETERS
+                for k in (p.key, *p.old_keys)}, **SUMO_ATTRIBUTE_UNITS}
+    unit = units.get(key)
+    return None if unit in (None, "-") else unit
+
+
+def axis_label(axis: str) -> str:
+    """An axis name with its unit, for the figures: ``vtype.mass [kg]``."""
+    unit = axis_unit(axis)
+    return f"{axis} [{unit}]" if unit else axis
+
+
 def energy_figure(vehicles, runs, axis: str, path: Path) -> None:
     """Energy per km against one axis: the fleet's, each run's, and the vehicles' spread."""
     import matplotlib
@@ -315,7 +328,7 @@ def energy_figure(vehicles, runs, axis: str, path: Path) -> None:
             label="each run (fleet)")
     ax.plot(x, fleet, "-o", color="tab:blue", lw=2, label="all runs (fleet)")
     others = [a for a in runs.columns[2:runs.columns.get_loc("status")] if a != axis]
-    ax.set_xlabel(axis)
+    ax.set_xlabel(axis_label(axis))
     ax.set_ylabel("battery energy per km [Wh/km]")
     ax.set_title(f"Energy per km against {axis}"
                  + (f"\n(over {', '.join(others)})" if others else ""), fontsize=10)
