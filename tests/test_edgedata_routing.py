@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from roadload.compare.fleet import speed_kwargs
+from roadload.io.vtypes import speed_kwargs
 from roadload.io import edgedata
 from roadload.io.net import road_graph
 from roadload.io.reports import edge_table, write_edgedata

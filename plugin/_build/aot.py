@@ -28,56 +28,18 @@ of the numba.pycc module", with a replacement to come); numba's policy asks proj
 silence its deprecation warnings to bound its version, so ``pyproject.toml`` requires
 ``numba>=0.60,<0.69`` (0.68 the newest tested) for the build and the run.
 
-This module imports numba only in :func:`build` (the run-time loader reads
-:data:`SIGNATURES` without it).
+This module imports numba only in :func:`build`. :data:`SIGNATURES` (name -> result and
+argument types of each exported loop) is :mod:`roadload.sim.loops`'s: the run-time
+loader checks every call's arrays against it, and the tooling only reads it.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-#: The extension module's name, in :mod:`roadload.sim`.
-MODULE = "_kernel_aot"
-
-# C-contiguous arrays, as the listener and the book pass them (and numba's own compilation
-# of the same calls sees them)
-_F1, _F2, _F3 = "float64[::1]", "float64[:, ::1]", "float64[:, :, ::1]"
-_I1, _I2, _I8, _B1 = "int64[::1]", "int64[:, ::1]", "int8[::1]", "boolean[::1]"
-
-#: name -> (result, argument types) of each exported loop; see the loops' docstrings in
-#: :mod:`roadload.physics.kernel` and :mod:`roadload.sim.loops` for what the arguments are.
-SIGNATURES = {
-    "step_account": ("int64", [
-        # n_vehicles, time_s, speed, accel, last_speed, code, pos, slots, vtype
-        "int64", "float64", _F1, _F1, _F1, _I1, _F1, _I1, _I1,
-        # sin_in, cos_in, head, cross, settings
-        _F1, _F1, _F1, _F1, _F1,
-        # tp, drive_code, map_n, map_n_len, map_m, map_m_len, map_loss
-        _F2, _I8, _F2, _I1, _F2, _I1, _F3,
-        # lanes, pieces, sf, si, depleted, ef, e_traversals, climb_out, hits
-        _F2, _F2, _F2, _I2, _B1, _F2, _I1, _F1, _I1]),
-    "elevations": ("void", [_I1, _F1, _F2, _F2, _F1]),
-    "advance_positions": ("UniTuple(int64, 3)", [
-        # pos, speed, dt, code, lane_end, successor, lane_length, end_by_code
-        _F1, _F1, "float64", _I1, _F1, _I1, _F1, _F1,
-        # first_check, every, traced, have_traced, out, out_check
-        "int64", "int64", _B1, "boolean", _I1, _I1]),
-    "strays": ("int64", [_I1, _F1, _F1, "float64", _I1]),
-    "check_rereads": ("boolean", [_I1, _I1, _F1, _F1, _I1, _F1, _I1, _F1, "float64",
-                                  "float64"]),
-    "move_rows": ("void", [_I1, _I1, _I1, _I1, _F1, _B1, _I1, _F1, _F1]),
-    "open_join": ("void", [
-        # n_new, slots, tix, n0
-        "int64", _I1, _I1, "int64",
-        # sf, si, active, depleted, fresh_f, fresh_i, capacity_wh, initial_wh, slot_type
-        _F2, _I2, _B1, _B1, _F1, _I1, _F1, _F1, _I1,
-        # cs_slot, cs_vtype, cs_traced, cs_code, cs_pos, cs_end, end_by_code
-        _I1, _I1, _B1, _I1, _F1, _F1, _F1,
-        # seen, lanes, pieces
-        "boolean", _F2, _F2]),
-    "fcd_row_flags": ("void", [_I1, _F1, _F1, _F1, _F1, _F1, "boolean", "float64", "float64",
-                               "int64", _B1, _B1]),
-}
+# The loops' signatures and the module's name are the run-time loader's too (it checks
+# every call's arrays against them): they live in roadload.sim.loops, which this imports.
+from roadload.sim.loops import MODULE, SIGNATURES  # noqa: E402,F401
 
 
 def build(path) -> Path:

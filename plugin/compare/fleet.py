@@ -44,34 +44,11 @@ from __future__ import annotations
 import numpy as np
 
 from roadload.errors import UserError
+from roadload.io.vtypes import speed_kwargs  # noqa: F401  (compare's callers import it from here)
 
 STRATEGIES = ("shortest", "fastest", "eco-static", "eco-dynamic")
 #: Prefix of the ids of the fleet vehicles (and of their routes).
 FLEET_PREFIX = "fleet."
-
-
-def speed_kwargs(attrs: dict, where: str = "vType") -> dict:
-    """Cruising-speed inputs of a vType: ``maxSpeed`` and the mean of ``speedFactor``.
-
-    SUMO writes ``speedFactor`` as a number or a distribution, ``norm(mean, dev)`` or
-    ``normc(mean, dev, min, max)``; the mean is what a typical vehicle drives.
-    """
-    out = {}
-    raw = None
-    try:
-        if "maxSpeed" in attrs:
-            raw = attrs["maxSpeed"]
-            out["max_speed_mps"] = float(raw)
-        factor = str(attrs.get("speedFactor", "")).strip()
-        if factor:
-            raw = factor
-            for prefix in ("normc(", "norm("):
-                if factor.startswith(prefix):
-                    factor = factor[len(prefix):].split(",")[0]
-            out["speed_factor"] = float(factor)
-    except ValueError:
-        raise UserError(f"cannot read the speed '{raw}'", where=where) from None
-    return out
 
 
 class FleetController:

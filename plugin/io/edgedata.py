@@ -98,7 +98,7 @@ def routing_weights(graph, vtype: str, params, attrs: dict, *, edge_ids, edges,
         The run's model, for the static cost where nothing was measured.
     stops : roadload.routing.router.StopModel, optional
     """
-    from roadload.compare.fleet import speed_kwargs
+    from roadload.io.vtypes import speed_kwargs
     from roadload.routing import router as routing
 
     vclass = attrs.get("vClass", "passenger")
