@@ -43,7 +43,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from roadload.errors import UserError
 from roadload.io.vtypes import speed_kwargs  # noqa: F401  (compare's callers import it from here)
 
 STRATEGIES = ("shortest", "fastest", "eco-static", "eco-dynamic")
