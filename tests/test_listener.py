@@ -112,7 +112,7 @@ def test_the_step_a_teleport_ends_is_charged_as_by_sumo(tmp_path):
             if s is not None:
                 steps[(vid, time_s)] = lis.table.battery_j[s] / 3600.0
 
-    res = run(RunOptions(config=cfg, settings=SUMO_ENERGY_1_28, surfaces=False,
+    res = run(RunOptions(config=cfg, settings=SUMO_COMPAT, surfaces=False,
                          grade_source="sumo", hooks=(per_step,),
                          sumo_args=("--time-to-teleport", "10", "--device.battery.probability",
                                     "1", "--battery-output", str(battery),
