@@ -34,7 +34,8 @@ def add_arguments(parser) -> None:
     add_engine_arguments(parser)
     parser.add_argument("--seed", type=int, default=1, help="seed of the first replication (default: 1)")
     parser.add_argument("--od", default=None,
-                        help="OD pair file (default: <config>.od.xml or od.xml next to the .sumocfg)")
+                        help="OD pair file (default: <config>.od.xml or od.xml next to the .sumocfg; "
+                             "'none': no OD fleet, with --penetration)")
     parser.add_argument("--end", type=float, default=None, metavar="S",
                         help="end of every simulation [s]: no background vehicle enters after "
                              "it (default: the configuration's end)")
@@ -53,6 +54,13 @@ def add_arguments(parser) -> None:
                         help="moving average over this many updates, as SUMO's "
                              "--device.rerouting.adaptation-steps; 0 for the exponential "
                              "average (default: 180, SUMO's)")
+    parser.add_argument("--penetration", default=None, metavar="P[,P...]",
+                        help="route this share (0 to 1) of the configuration's own EV trips by "
+                             "each strategy too, e.g. 0,0.1,0.5,1; the same vehicles for every "
+                             "strategy of a replication (default: none; the OD fleet only)")
+    parser.add_argument("--reroute-period", default="0", metavar="S[,S...]",
+                        help="re-plan every routed vehicle's remaining route every S seconds, as "
+                             "SUMO's --device.rerouting.period (default: 0, at departure only)")
     parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo")
     parser.add_argument("--out", default="compare-report", help="output directory (default: compare-report)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON on stdout")
@@ -68,7 +76,24 @@ def options_from(args):
         jobs=args.jobs, scheduler=args.scheduler, seed=args.seed, od_file=args.od, end_s=args.end,
         max_end_s=args.max_end,
         adaptation_interval_s=args.adaptation_interval, adaptation_weight=args.adaptation_weight,
-        adaptation_steps=args.adaptation_steps, backend=args.backend)
+        adaptation_steps=args.adaptation_steps, backend=args.backend,
+        penetrations=None if args.penetration is None else _numbers(args.penetration, "--penetration"),
+        reroute_periods_s=_numbers(args.reroute_period, "--reroute-period"))
+
+
+def _numbers(text: str, flag: str) -> tuple:
+    """A comma-separated list of numbers (duplicates dropped, order kept)."""
+    from roadload.errors import UserError
+
+    out = []
+    for item in str(text).split(","):
+        try:
+            value = float(item)
+        except ValueError:
+            raise UserError(f"{flag}: '{item.strip()}' is not a number") from None
+        if value not in out:
+            out.append(value)
+    return tuple(out)
 
 
 def main(options) -> int:
@@ -92,7 +117,7 @@ def main(options) -> int:
         for line in doc["headline_notes"]:
             print(line)
         print(f"report: {out / 'index.html'}")
-    empty = strategies_without_trips(doc["headline"], opts.strategies, p.demands)
+    empty = strategies_without_trips(doc["headline"], opts.strategies, p.demands) if p.pairs else []
     if empty:
         what = ", ".join(f"{s} ({d})" for d, s in empty)
         print(f"roadload: error: no fleet trip completed under {what} by t = "

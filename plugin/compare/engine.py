@@ -43,6 +43,7 @@ import numpy as np
 
 from roadload.compare.fleet import FLEET_PREFIX, STRATEGIES, FleetController, speed_kwargs
 from roadload.compare.od import ODPair, od_file_for, read_od_pairs
+from roadload.compare.penetration import route_file_evs, threshold
 from roadload.errors import UserError
 from roadload.physics.battery import J_PER_WH
 
@@ -99,6 +100,8 @@ class CompareOptions:
     backend: str = "libsumo"
     progress: bool | None = None     # None: only on a terminal
     scheduler: str | None = None     # a Dask scheduler's address (None: a local cluster)
+    penetrations: tuple | None = None  # shares of the configuration's EV trips routed
+    reroute_periods_s: tuple = (0.0,)  # re-plan every S s (0: at departure only)
 
 
 @dataclass(frozen=True)
@@ -120,6 +123,12 @@ class RunTask:
     adaptation_steps: int
     stop_model: object
     backend: str
+    level: str = ""                  # the demand level ("" for the configuration's files)
+    penetration: float | None = None  # share of the configuration's EV trips routed
+    route_threshold: float = -1.0    # ... those whose draw is at most this
+    reroute_period_s: float = 0.0    # re-plan every S s (0: at departure only)
+    route_vtypes: tuple = ()         # the configuration's electric vTypes (penetration)
+    shared: bool = False             # p = 0 without a fleet: one run serves every strategy
 
 
 @dataclass
@@ -132,6 +141,8 @@ class Plan:
     pairs: list
     demands: tuple
     tasks: list
+    cases: list = field(default_factory=list)  # (label, level, penetration, reroute period)
+    routed_trips: dict = field(default_factory=dict)  # level -> EV trips that can be routed
 
 
 def plan(options: CompareOptions) -> Plan:
@@ -175,8 +186,25 @@ def plan(options: CompareOptions) -> Plan:
     for d in demands:
         if not demand_file(config, d).is_file():
             raise UserError(f"demand level '{d}': no file {demand_file(config, d).name} next to {config}")
-    od_path = Path(options.od_file) if options.od_file else od_file_for(config)
-    pairs = read_od_pairs(od_path)
+    network = options.penetrations is not None
+    periods = tuple(float(x) for x in (options.reroute_periods_s or (0.0,)))
+    for period in periods:
+        if not (period >= 0 and math.isfinite(period)):
+            raise UserError(f"--reroute-period must be a number of seconds >= 0, got {_num(period)}")
+    if network:
+        if not options.penetrations:
+            raise UserError("--penetration: no share given")
+        for share in options.penetrations:
+            if not 0.0 <= share <= 1.0:
+                raise UserError(f"--penetration must be a share in [0, 1], got {_num(share)}")
+    no_od = options.od_file is not None and str(options.od_file).lower() == "none"
+    od_path = Path(options.od_file) if options.od_file and not no_od else od_file_for(config)
+    if no_od or (network and options.od_file is None and not od_path.is_file()):
+        pairs = []  # penetration alone: no OD fleet
+        if not network:
+            raise UserError("--od none without --penetration: there is nothing to route")
+    else:
+        pairs = read_od_pairs(od_path)
     catalog = VTypeCatalog(files.route_files + files.additional_files)
     graph = road_graph(files.net_file)
     stops = options.stop_model or routing.StopModel()
@@ -211,28 +239,84 @@ def plan(options: CompareOptions) -> Plan:
                                                **speed_kwargs(d.attrs, d.where))
         eco = router.route(p.from_edge, p.to_edge, static[key])
         log.debug("odPair %s: shortest %d edges, eco-static %d edges", p.id, len(short.edges), len(eco.edges))
-    last = max(p.departures()[-1] for p in pairs)
+    last = max((p.departures()[-1] for p in pairs), default=0.0)
     max_end_s = options.max_end_s
-    if max_end_s is None:
+    if max_end_s is None and (end_s is not None or pairs):
         max_end_s = (end_s if end_s is not None else last) + DEFAULT_OVERTIME_S
     tasks = []
     levels = demands or ("",)
-    for demand in levels:
+    routable, route_vtypes = _routable_trips(config, files, levels, graph) if network else ({}, {})
+    multi = network or periods != (0.0,)
+    cases = [(case_label(level, share, period, multi), level, share, period)
+             for level in levels for share in (options.penetrations if network else (None,))
+             for period in periods]
+    shared_done = set()
+    limits = {}
+    for label, level, share, period in cases:
         for r in range(options.replications):
-            for s in options.strategies:
-                tasks.append(RunTask(len(tasks), str(config), demand,
-                                     str(demand_file(config, demand)) if demand else "", r,
-                                     options.seed + r, s, tuple(pairs), end_s, max_end_s,
+            seed = options.seed + r
+            # p = 0 without an OD fleet routes nothing: one run serves every strategy and period
+            shared = network and share == 0 and not pairs
+            if shared:
+                if (level, r) in shared_done:
+                    continue
+                shared_done.add((level, r))
+            if network and (level, r, share) not in limits:
+                limits[(level, r, share)] = threshold(seed, routable[level][0], share)
+            for s in options.strategies[:1] if shared else options.strategies:
+                tasks.append(RunTask(len(tasks), str(config), label,
+                                     str(demand_file(config, level)) if level else "", r,
+                                     seed, s, tuple(pairs), end_s, max_end_s,
                                      options.adaptation_interval_s, options.adaptation_weight,
-                                     options.adaptation_steps, stops, options.backend))
+                                     options.adaptation_steps, stops, options.backend,
+                                     level=level, penetration=share,
+                                     route_threshold=limits.get((level, r, share), -1.0),
+                                     reroute_period_s=0.0 if shared else period,
+                                     route_vtypes=route_vtypes.get(level, ()), shared=shared))
     # smoother settings are checked here too, before anything runs
     routing.CostSmoother(np.zeros(1), options.adaptation_interval_s, options.adaptation_weight,
                          options.adaptation_steps)
-    return Plan(options, config, files.net_file, pairs, levels, tasks)
+    return Plan(options, config, files.net_file, pairs,
+                tuple(c[0] for c in cases) if multi else levels, tasks, cases,
+                {level: len(ids) + flows for level, (ids, flows) in routable.items()})
 
 
 def _num(x: float) -> str:
     return f"{x:g}"
+
+
+def case_label(level: str, penetration: float | None, period_s: float, multi: bool) -> str:
+    """The name of one case of the comparison: the demand level, and with a penetration
+    or rerouting its share and period ("(config) p=0.5 reroute=60s")."""
+    if not multi:
+        return level
+    text = level or "(config)"
+    if penetration is not None:
+        text += f" p={penetration:g}"
+    return text + f" reroute={period_s:g}s"
+
+
+def _routable_trips(config: Path, files, levels, graph) -> tuple[dict, dict]:
+    """Per demand level: (EV trip ids, EV flows) of its route files, and their vTypes;
+    a level without any EV trip is an error."""
+    from roadload.routing import router as routing
+    from roadload.sim.runner import VTypeCatalog
+
+    trips, vtypes = {}, {}
+    for level in levels:
+        rfiles = (demand_file(config, level),) if level else tuple(files.route_files)
+        catalog = VTypeCatalog(rfiles + tuple(files.additional_files))
+        ids, flows, types = route_file_evs(
+            rfiles, lambda t: t in catalog.defs and catalog.defs[t].electric)
+        if not ids and not flows:
+            raise UserError("--penetration: no EV trips to route (no <vehicle>, <trip> or <flow> "
+                            "of an electric vType)", where=", ".join(str(f) for f in rfiles) or str(config))
+        for t in types:
+            catalog(t)  # a broken electric vType fails here, before anything runs
+            routing.Router(graph, catalog.defs[t].attrs.get("vClass", "passenger"))
+        trips[level] = (ids, flows)
+        vtypes[level] = tuple(sorted(types))
+    return trips, vtypes
 
 
 # ------------------------------------------------------------------ one run
@@ -251,7 +335,8 @@ def _run_task(task: RunTask) -> dict:
 
     files = read_sumocfg(Path(task.config))
     graph = road_graph(files.net_file)
-    catalog = VTypeCatalog(files.route_files + files.additional_files)
+    own = (Path(task.route_file),) if task.route_file else ()
+    catalog = VTypeCatalog(files.route_files + own + files.additional_files)
     controller = FleetController(task, graph, catalog)
     sumo_args = ["--route-files", task.route_file] if task.route_file else []
     with tempfile.TemporaryDirectory(prefix="roadload-compare-") as tmp:
@@ -282,9 +367,21 @@ def _run_task(task: RunTask) -> dict:
                            energy=dict.fromkeys(("battery",) + ENERGY_PARTS, 0.0),
                            teleports=0, end_s=end))
     unrouted = len(controller._schedule) - controller._next
+    net = controller.network
+    vehicles = _network_vehicles(task, meta, totals, net, end) if task.penetration is not None else []
+    extra = {}
+    if net is not None:
+        # the routing of the configuration's vehicles and the re-plans
+        extra = {"network_routings": net.routings, "routes_changed": net.changed,
+                 "no_route_found": net.unreachable, "searches": net.searches,
+                 "routing_cpu_s": net.cpu_s}
+        controller.clamped += net.clamped
+        controller.searched += net.searched
+        controller.routes_with_clamp += net.routes_with_clamp
     return {"index": task.index, "trips": trips, "status": result.status,
             "end_time_s": result.end_time_s, "sumo_log": result.sumo_log,
-            "routing": {"demand": task.demand, "replication": task.replication,
+            "vehicles": vehicles, "wall_s": result.wall_s,
+            "routing": {**extra,"demand": task.demand, "replication": task.replication,
                         "strategy": task.strategy, "routings": controller.routings,
                         "clamped_arcs": controller.clamped, "arcs_searched": controller.searched,
                         "routes_with_clamp": controller.routes_with_clamp,
@@ -293,6 +390,32 @@ def _run_task(task: RunTask) -> dict:
                         "run_end_s": result.end_time_s,
                         "measured_traversals": controller.measured_traversals(),
                         "edges_measured": controller.edges_measured()}}
+
+
+def _network_vehicles(task: RunTask, meta, totals, net, end_s: float) -> list:
+    """One row per EV of the configuration (not the OD fleet) that departed in the run."""
+    rows = []
+    base = {"demand": task.level or "(config)", "penetration": task.penetration,
+            "reroute_period_s": task.reroute_period_s, "replication": task.replication,
+            "seed": task.seed, "strategy": task.strategy}
+    routed = net.routed if net is not None else {}
+    reroutes = net.reroutes if net is not None else {}
+    for i, m in enumerate(meta):
+        vid = m["vehicle_id"]
+        if vid.startswith(FLEET_PREFIX):
+            continue
+        done = m.get("status") == "arrived"
+        arrival = float(m["arrival_s"]) if done else math.nan
+        depart = float(m["depart_s"])
+        rows.append({**base, "vehicle": vid, "vtype": m.get("vtype", ""),
+                     "routed": vid in routed, "depart_s": depart, "arrival_s": arrival,
+                     "travel_time_s": arrival - depart if done else math.nan,
+                     "distance_m": float(totals["distance_m"][i]),
+                     "energy_wh": float(totals["battery_j"][i]) / J_PER_WH,
+                     "teleports": int(totals["teleports"][i]), "completed": done,
+                     "arrived_by_end": done and arrival < end_s - 1e-6,
+                     "reroutes": reroutes.get(vid, 0)})
+    return rows
 
 
 def _trip(base: dict, vid: str, rec: dict, *, depart_s, arrival_s, distance_m, energy,
@@ -321,6 +444,7 @@ class CompareResult:
     routing: list
     partial_runs: int
     sumo_logs: list = field(default_factory=list)
+    vehicles: list = field(default_factory=list)  # the configuration's EVs (--penetration)
 
 
 def execute(p: Plan) -> CompareResult:
@@ -354,5 +478,16 @@ def collect(p: Plan, results: list) -> CompareResult:
     order = {s: i for i, s in enumerate(STRATEGIES)}
     trips.sort(key=lambda t: (t["demand"], t["od"], order[t["strategy"]], t["replication"], t["vehicle"]))
     logs = [(p.tasks[r["index"]], r["sumo_log"]) for r in results]
+    vehicles = []
+    for r in results:
+        task = p.tasks[r["index"]]
+        rows = r.get("vehicles", [])
+        if task.shared:  # p = 0 without a fleet: the same run for every strategy and period
+            periods = sorted({c[3] for c in p.cases if c[1] == task.level and c[2] == 0})
+            rows = [{**v, "strategy": s, "reroute_period_s": period}
+                    for s in p.options.strategies for period in periods for v in rows]
+        vehicles.extend(rows)
+    vehicles.sort(key=lambda v: (v["demand"], v["penetration"], v["reroute_period_s"],
+                                 order[v["strategy"]], v["replication"], v["vehicle"]))
     return CompareResult(p, trips, [r["routing"] for r in results],
-                         sum(r["status"] != "complete" for r in results), logs)
+                         sum(r["status"] != "complete" for r in results), logs, vehicles)

@@ -115,14 +115,15 @@ class FleetController:
         self._static = {}
         self._booked = {}
         self._vtype_code = {}
-        for p in task.pairs:
-            if p.vtype in self._vtype_code:
+        # the OD fleet's vTypes and, with a penetration, the configuration's electric ones
+        for vtype in [p.vtype for p in task.pairs] + list(getattr(task, "route_vtypes", ())):
+            if vtype in self._vtype_code:
                 continue
-            params, _ = catalog(p.vtype)
-            d = catalog.defs[p.vtype]
+            params, _ = catalog(vtype)
+            d = catalog.defs[vtype]
             vclass = d.attrs.get("vClass", "passenger")
             code = len(self._vtype_code)
-            self._vtype_code[p.vtype] = code
+            self._vtype_code[vtype] = code
             self._routers[code] = routing.Router(graph, vclass)
             st = routing.static_costs(graph, params, stops=task.stop_model, **speed_kwargs(d.attrs, d.where))
             self._static[code] = st
@@ -140,6 +141,11 @@ class FleetController:
         self._edge_map = None
         self._next_update = None
         self._costs_cache = {}
+        self.network = None
+        if getattr(task, "penetration", None) is not None or getattr(task, "reroute_period_s", 0) > 0:
+            from roadload.compare.penetration import NetworkRouting
+
+            self.network = NetworkRouting(self, task)
 
     # -- measurements
     def _measure(self, listener, time_s: float) -> None:
@@ -210,7 +216,8 @@ class FleetController:
 
     def holds_simulation(self) -> bool:
         """Fleet vehicles are still to depart or on their way (the runner steps on)."""
-        return self._next < len(self._schedule) or bool(self._in_flight)
+        return (self._next < len(self._schedule) or bool(self._in_flight)
+                or (self.network is not None and self.network.holds()))
 
     # -- the hook
     def __call__(self, listener, time_s: float) -> None:
@@ -238,7 +245,10 @@ class FleetController:
             self._in_flight.add(vid)
             self.records[vid] = {"od": od, "index": k, "planned_depart_s": t,
                                  "route": " ".join(res.edges),
-                                 "route_length_m": self.graph.route_length_m(res.edges)}
+                                 "route_length_m": self.graph.route_length_m(res.edges),
+                                 "vtype": p.vtype, "to_code": self.graph.code_of[p.to_edge]}
+        if self.network is not None:
+            self.network.step(conn, listener, time_s)
 
     def _keep_background_out(self, conn) -> None:
         """From the configured end on, no background vehicle enters: remove those

@@ -653,6 +653,12 @@ class Router:
         self._cache_key = costs
         self._trees = {}
 
+    def matrix(self, costs: EdgeCosts):
+        """The searched graph: a CSR matrix of the reduced arc costs (clamped at zero,
+        the cheapest of parallel connections) and how many arcs were clamped."""
+        self._prepare(costs)
+        return self._matrix, self._clamped
+
     def tree(self, origin: int, costs: EdgeCosts):
         """Reduced distances and predecessors from one origin edge code."""
         self._prepare(costs)

@@ -265,6 +265,18 @@ class Connection:
         """Give a vehicle a new route, which starts with its current edge (``vehicle.setRoute``)."""
         self._call(f"vehicle '{vehicle_id}'", self.api.vehicle.setRoute, vehicle_id, list(edges))
 
+    def departed_ids(self) -> list:
+        """Vehicles that entered the network in the last step."""
+        return list(self.api.simulation.getDepartedIDList())
+
+    def route_state(self, vehicle_id: str) -> tuple[tuple, int, str]:
+        """A driving vehicle's route, the index of its current edge in it, and the road
+        it is on (an internal ``:junction`` edge between two edges of the route, "" while
+        teleporting): ``vehicle.getRoute``, ``getRouteIndex``, ``getRoadID``."""
+        v = self.api.vehicle
+        return self._call(f"vehicle '{vehicle_id}'", lambda: (
+            tuple(v.getRoute(vehicle_id)), v.getRouteIndex(vehicle_id), v.getRoadID(vehicle_id)))
+
     def arrived_ids(self) -> list:
         """Vehicles that arrived (or were removed) in the last step."""
         return list(self.api.simulation.getArrivedIDList())
