@@ -316,7 +316,7 @@ STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0
 
 
 def write_html(path: Path, title: str, settings: dict, summary, headline, routing, notes,
-               warnings=()) -> None:
+               warnings=(), network_html: str = "") -> None:
     head_cols = [c for c in HTML_COLUMNS if c[0] != "OD pair"]
     pair_cols = [c for c in HTML_COLUMNS if c[0] != "demand" or summary["demand"].nunique() > 1] \
         if not summary.empty else HTML_COLUMNS
@@ -342,10 +342,12 @@ def write_html(path: Path, title: str, settings: dict, summary, headline, routin
              "routes, <i>traffic (same route)</i> when every trip drove the shortest route "
              "anyway and the difference comes from the traffic that the rest of the fleet "
              "makes on its routes.</p>",
-             "<h2>Figures</h2>",
-             "<p><img src='energy_vs_time.png' alt='energy against travel time'></p>",
-             "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>",
-             "<p><img src='routes_map.png' alt='routes over the network, coloured by elevation'></p>",
+             network_html,
+             "<h2>Figures</h2>" if not summary.empty else "",
+             "<p><img src='energy_vs_time.png' alt='energy against travel time'></p>" if not summary.empty else "",
+             "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>" if not summary.empty else "",
+             "<p><img src='routes_map.png' alt='routes over the network, coloured by elevation'></p>"
+             if not summary.empty else "",
              "<h2>Per OD pair</h2>", _table(summary, pair_cols) if not summary.empty else "<p>none</p>",
              "<h2>Routing on measured costs</h2>",
              "<p>Reduced arc costs c − (φ(to) − φ(from)) below zero were clamped to zero; the "
@@ -372,6 +374,7 @@ def sumo_log_text(result) -> str:
 
 def write_report(result, out_dir: Path) -> dict:
     """Write every report file for a :class:`roadload.compare.engine.CompareResult`; returns the summary dict."""
+    from roadload.compare import network as whole
     from roadload.compare.statistics import completion_warnings, summarize, trips_frame
     from roadload.io.net import road_graph
 
@@ -396,6 +399,14 @@ def write_report(result, out_dir: Path) -> dict:
                           else f"exponential, weight {opts.adaptation_weight}")),
         "runs that did not complete": result.partial_runs,
     }
+    if opts.penetrations is not None or tuple(opts.reroute_periods_s) != (0.0,):
+        settings["OD fleet"] = "yes" if p.pairs else "none"
+        settings["penetration"] = ("none" if opts.penetrations is None else
+                                   ",".join(f"{x:g}" for x in opts.penetrations)
+                                   + f" of {', '.join(str(n) for n in p.routed_trips.values())} EV trips")
+        settings["reroute period"] = ",".join(f"{x:g} s" for x in opts.reroute_periods_s)
+    vehicles = whole.vehicles_frame(result) if result.vehicles else None
+    network = whole.network_summary(result, vehicles) if vehicles is not None else None
     notes = headline_text(headline)
     warnings = completion_warnings(headline)
     with staged_dir(out_dir, marker=REPORT_MARKER, flag="--out") as tmp:
@@ -408,11 +419,19 @@ def write_report(result, out_dir: Path) -> dict:
                "completion_warnings": warnings,
                "headline": _records(headline), "summary": _records(summary), "routing": _records(routing)}
         (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
+        if network is not None:
+            vehicles.to_csv(tmp / "vehicles.csv", index=False, float_format=FLOAT_FORMAT)
+            network.to_csv(tmp / "network.csv", index=False, float_format=FLOAT_FORMAT)
+            doc["network"] = _records(network)
+            (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
+            if not network.empty:
+                whole.figure_saving_vs_penetration(network, tmp / "saving_vs_penetration.png", COLORS)
         if not summary.empty:
             figure_energy_vs_time(summary, tmp / "energy_vs_time.png")
             figure_savings(summary, tmp / "savings_by_od.png")
             graph = road_graph(p.net_file)
             figure_routes(graph, _mode_routes(trips, p.pairs), [q.id for q in p.pairs], tmp / "routes_map.png")
         write_html(tmp / "index.html", f"roadload compare: {p.config.name}", settings, summary,
-                   headline, routing, notes, warnings)
+                   headline, routing, notes, warnings,
+                   whole.html_section(network) if network is not None else "")
     return doc
