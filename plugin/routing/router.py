@@ -653,11 +653,10 @@ class Router:
         self._cache_key = costs
         self._trees = {}
 
-    def matrix(self, costs: EdgeCosts):
-        """The searched graph: a CSR matrix of the reduced arc costs (clamped at zero,
-        the cheapest of parallel connections) and how many arcs were clamped."""
-        self._prepare(costs)
-        return self._matrix, self._clamped
+    @property
+    def arcs(self) -> np.ndarray:
+        """The arcs searched: those whose lanes allow the class (indices into the graph's)."""
+        return self._arcs
 
     def tree(self, origin: int, costs: EdgeCosts):
         """Reduced distances and predecessors from one origin edge code."""

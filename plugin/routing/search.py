@@ -11,7 +11,7 @@ is passed (static costs: for the whole run; measured costs: until they are next
 updated).
 
 The graph and the weights are exactly those of :class:`roadload.routing.router.Router`
-(:meth:`Router.matrix`: the lane connections that the vehicle class may use, the
+(:attr:`Router.arcs`: the lane connections that the vehicle class may use, the
 reduced costs c'(A→B) = c(A→B) − (φ(B) − φ(A)) clamped at zero where a measured cost
 falls below the bound, the cheapest of parallel connections). Reversing the arcs
 changes no route's reduced cost, and the reduced costs of any route from O to D add up
@@ -25,6 +25,7 @@ routes too where the costs have no ties).
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 __all__ = ["DestinationTrees"]
@@ -41,7 +42,19 @@ class DestinationTrees:
 
     def __init__(self, router):
         self.router = router
-        self.graph = router.graph
+        g = self.graph = router.graph
+        arcs = router.arcs
+        a, b = g.arc_from[arcs], g.arc_to[arcs]
+        # the reversed graph's fixed structure: a row per destination end b, a column per
+        # a; parallel connections (same a and b) are one entry, the cheapest of them
+        order = np.lexsort((a, b))
+        self._arcs = arcs[order]
+        b, a = b[order], a[order]
+        first = np.ones(len(a), dtype=bool)
+        first[1:] = (a[1:] != a[:-1]) | (b[1:] != b[:-1])
+        self._groups = np.flatnonzero(first)
+        self._indices = a[first].astype(np.int32)
+        self._indptr = np.searchsorted(b[first], np.arange(g.n_edges + 1)).astype(np.int32)
         self._key = None
         self._reversed = None
         self._next: dict[int, np.ndarray] = {}
@@ -49,10 +62,21 @@ class DestinationTrees:
         self.clamped = 0    # arcs clamped in the graph last searched
 
     def _prepare(self, costs) -> None:
+        """The reversed graph's weights for ``costs``: the reduced costs of
+        :class:`roadload.routing.router.Router`, clamped and counted as it does."""
         if self._key is costs:
             return
-        matrix, self.clamped = self.router.matrix(costs)
-        self._reversed = matrix.T.tocsr()
+        from roadload.routing.router import reduced_arc_costs
+
+        reduced = reduced_arc_costs(self.graph, costs)[self._arcs]
+        negative = reduced < 0
+        self.clamped = int(negative.sum())
+        reduced[negative] = 0.0
+        if not np.all(np.isfinite(reduced)):
+            raise ValueError("non-finite arc cost")
+        data = np.minimum.reduceat(reduced, self._groups) if len(reduced) else reduced
+        n = self.graph.n_edges
+        self._reversed = sp.csr_matrix((data, self._indices, self._indptr), shape=(n, n))
         self._next = {}
         self._key = costs
 
