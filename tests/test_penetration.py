@@ -126,8 +126,14 @@ def test_destination_trees_find_the_routers_least_cost_routes():
             same += got == ref.edges
         if costs.unit == "J":  # no ties among energies: the very same routes
             assert same == len([p for p in paths if p is not None])
+        # a search bounded by a route each vehicle has (here: the route found, so the
+        # bound is tight) finds the same routes in fresh trees
+        bounded = DestinationTrees(router)
+        bounds = [bounded.route_bound(p, costs) if p is not None else np.inf for p in paths]
+        assert bounded.routes(origins, dests, costs, bounds) == paths
     # one search per destination and cost set, however many vehicles go there
     assert trees.searches == 2 * len(set(dests.tolist()))
+    assert bounded.searches >= len(set(dests.tolist()))
 
 
 # ------------------------------------------------------------------ p = 0 is `roadload run`

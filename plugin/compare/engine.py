@@ -36,6 +36,7 @@ from __future__ import annotations
 import logging
 import math
 import tempfile
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -339,6 +340,7 @@ def _run_task(task: RunTask) -> dict:
     catalog = VTypeCatalog(files.route_files + own + files.additional_files)
     controller = FleetController(task, graph, catalog)
     sumo_args = ["--route-files", task.route_file] if task.route_file else []
+    cpu0 = time.process_time()
     with tempfile.TemporaryDirectory(prefix="roadload-compare-") as tmp:
         result = run(RunOptions(config=task.config, end_s=task.end_s, seed=task.seed,
                                 sumo_args=tuple(sumo_args), progress=False,
@@ -380,7 +382,7 @@ def _run_task(task: RunTask) -> dict:
         controller.routes_with_clamp += net.routes_with_clamp
     return {"index": task.index, "trips": trips, "status": result.status,
             "end_time_s": result.end_time_s, "sumo_log": result.sumo_log,
-            "vehicles": vehicles, "wall_s": result.wall_s,
+            "vehicles": vehicles, "wall_s": result.wall_s, "cpu_s": time.process_time() - cpu0,
             "routing": {**extra,"demand": task.demand, "replication": task.replication,
                         "strategy": task.strategy, "routings": controller.routings,
                         "clamped_arcs": controller.clamped, "arcs_searched": controller.searched,

@@ -47,6 +47,7 @@ the OD fleet, so that slow routes are not cut off; the per-vehicle results are i
 from __future__ import annotations
 
 import hashlib
+import heapq
 import logging
 import time
 import xml.parsers.expat
@@ -54,6 +55,7 @@ from pathlib import Path
 
 import numpy as np
 
+from roadload.compare.fleet import FLEET_PREFIX
 from roadload.errors import UserError
 
 log = logging.getLogger(__name__)
@@ -146,12 +148,13 @@ class NetworkRouting:
         self.routed: dict[str, int] = {}       # vehicle -> vType code (chosen, departed)
         self.reroutes: dict[str, int] = {}     # vehicle -> routes changed after departure
         self._dest: dict[str, int] = {}        # vehicle -> destination edge code
-        self._due: dict[str, float] = {}       # vehicle -> next re-plan [s]
+        self._due: list = []                   # heap of (next re-plan [s], vehicle)
+        self._gone: set[str] = set()           # arrived (their re-plans are dropped)
         self._in_flight: set[str] = set()      # the configuration's EVs on their way
         self.routings = 0                      # routes computed (departures and re-plans)
         self.changed = 0                       # ... that changed a vehicle's route
         self.unreachable = 0                   # ... that found no route (kept its own)
-        self.cpu_s = 0.0                       # time in this hook's routing [s]
+        self.cpu_s = 0.0                       # CPU time in this hook (its thread's) [s]
         self.clamped = 0
         self.searched = 0
         self.routes_with_clamp = 0
@@ -167,21 +170,21 @@ class NetworkRouting:
         return self.limit >= 0 and draw(self.seed, vid) <= self.limit
 
     def step(self, conn, listener, time_s: float) -> None:
-        t0 = time.perf_counter()
-        from roadload.compare.fleet import FLEET_PREFIX
+        t0 = time.thread_time()
 
         fleet = self.fleet
         arrived = conn.arrived_ids() if (self._in_flight or self._due) else ()
         for vid in arrived:
             self._in_flight.discard(vid)
-            self._due.pop(vid, None)
+        if self._due:
+            self._gone.update(v for v in arrived if v in self._dest)
         want = []  # (vehicle, code, at departure)
         if self.penetration is not None or self.period > 0:
             for vid in conn.departed_ids():
                 if vid.startswith(FLEET_PREFIX):
                     if self.period > 0 and vid in fleet.records:
                         self._dest[vid] = fleet.records[vid]["to_code"]
-                        self._due[vid] = time_s + self.period
+                        heapq.heappush(self._due, (time_s + self.period, vid))
                     continue
                 slot = listener.slot_of(vid)
                 if slot is None or self.penetration is None:
@@ -192,18 +195,21 @@ class NetworkRouting:
                     self.routed[vid] = code
                     want.append((vid, code, True))
                     if self.period > 0:
-                        self._due[vid] = time_s + self.period
-        if self._due:
-            for vid, t in list(self._due.items()):
-                if t <= time_s + 1e-9:
-                    code = self.routed.get(vid)
-                    if code is None:
-                        code = fleet._vtype_code[fleet.records[vid]["vtype"]]
-                    want.append((vid, code, False))
-                    self._due[vid] = t + self.period
+                        heapq.heappush(self._due, (time_s + self.period, vid))
+        due = self._due
+        while due and due[0][0] <= time_s + 1e-9:
+            t, vid = heapq.heappop(due)
+            if vid in self._gone:
+                self._gone.discard(vid)
+                continue
+            code = self.routed.get(vid)
+            if code is None:
+                code = fleet._vtype_code[fleet.records[vid]["vtype"]]
+            want.append((vid, code, False))
+            heapq.heappush(due, (t + self.period, vid))
         if want:
             self._route(conn, want)
-        self.cpu_s += time.perf_counter() - t0
+        self.cpu_s += time.thread_time() - t0
 
     def _route(self, conn, want) -> None:
         g = self.graph
@@ -230,7 +236,12 @@ class NetworkRouting:
         for code, items in by_code.items():
             costs = self.fleet._costs(code)
             trees = self.trees[code]
-            paths = trees.routes([it[4] for it in items], [it[5] for it in items], costs)
+            # the vehicle's own remaining route bounds its search (where it ends at the
+            # destination)
+            bounds = [trees.route_bound([code_of.get(e, -1) for e in edges[k:]], costs)
+                      if edges[-1] == g.edge_ids[dest] else float("inf")
+                      for vid, edges, index, k, origin, dest, first in items]
+            paths = trees.routes([it[4] for it in items], [it[5] for it in items], costs, bounds)
             if self.fleet.strategy in ("fastest", "eco-dynamic"):
                 n = len(self.fleet._routers[code]._arcs)
                 self.clamped += trees.clamped * len(items)

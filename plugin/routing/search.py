@@ -55,9 +55,14 @@ class DestinationTrees:
         self._groups = np.flatnonzero(first)
         self._indices = a[first].astype(np.int32)
         self._indptr = np.searchsorted(b[first], np.arange(g.n_edges + 1)).astype(np.int32)
+        #: (from edge, to edge) -> entry of the reversed graph's data
+        self._entry = {(int(x), int(y)): k for k, (x, y) in enumerate(zip(a[first], b[first]))}
+        n = g.n_edges
+        self._reversed = sp.csr_matrix((np.zeros(len(self._indices)), self._indices, self._indptr),
+                                       shape=(n, n))
+        self._weights = None
         self._key = None
-        self._reversed = None
-        self._next: dict[int, np.ndarray] = {}
+        self._trees: dict[int, tuple] = {}  # destination -> (distances, next edges, limit)
         self.searches = 0   # destinations searched
         self.clamped = 0    # arcs clamped in the graph last searched
 
@@ -74,13 +79,26 @@ class DestinationTrees:
         reduced[negative] = 0.0
         if not np.all(np.isfinite(reduced)):
             raise ValueError("non-finite arc cost")
-        data = np.minimum.reduceat(reduced, self._groups) if len(reduced) else reduced
-        n = self.graph.n_edges
-        self._reversed = sp.csr_matrix((data, self._indices, self._indptr), shape=(n, n))
-        self._next = {}
+        if len(reduced):
+            self._reversed.data[:] = np.minimum.reduceat(reduced, self._groups)
+        self._weights = self._reversed.data.tolist()
+        self._trees = {}
         self._key = costs
 
-    def routes(self, origins, destinations, costs) -> list:
+    def route_bound(self, codes, costs) -> float:
+        """The reduced cost of a route (edge codes) under ``costs``: an upper bound of the
+        least one between its ends; infinite where an arc of it is not in the graph."""
+        self._prepare(costs)
+        entry, w = self._entry, self._weights
+        total = 0.0
+        for x, y in zip(codes[:-1], codes[1:]):
+            k = entry.get((x, y))
+            if k is None:
+                return float("inf")
+            total += w[k]
+        return total
+
+    def routes(self, origins, destinations, costs, bounds=None) -> list:
         """The least-cost route from each origin to its destination (edge codes).
 
         Parameters
@@ -88,6 +106,12 @@ class DestinationTrees:
         origins, destinations : sequence of int
             Edge codes, one pair per route wanted.
         costs : roadload.routing.router.EdgeCosts
+        bounds : sequence of float, optional
+            An upper bound of each least reduced cost (:meth:`route_bound` of a route the
+            vehicle has): the search from a destination stops at the largest bound of
+            its vehicles (``limit`` of :func:`scipy.sparse.csgraph.dijkstra`; the edges
+            within it have the distances and tree of the whole search). Without bounds,
+            whole trees.
 
         Returns
         -------
@@ -96,17 +120,29 @@ class DestinationTrees:
             the destination cannot be reached.
         """
         self._prepare(costs)
-        missing = sorted({int(d) for d in destinations} - self._next.keys())
-        if missing:
-            _, pred = dijkstra(self._reversed, directed=True, indices=missing,
-                               return_predecessors=True)
-            self.searches += len(missing)
-            for d, row in zip(missing, np.atleast_2d(pred)):
-                self._next[d] = row
+        if bounds is None:
+            bounds = [np.inf] * len(origins)
+        # per destination not yet searched far enough: the limit its vehicles need
+        need: dict[int, float] = {}
+        for o, d, bound in zip(origins, destinations, bounds):
+            o, d = int(o), int(d)
+            tree = self._trees.get(d)
+            if tree is not None and (np.isfinite(tree[0][o]) or tree[2] == np.inf):
+                continue
+            # (a little over the bound: the origin itself is then surely settled)
+            limit = bound * (1.0 + 1e-9) + 1e-9 if np.isfinite(bound) else np.inf
+            need[d] = max(need.get(d, 0.0), limit)
+        for limit in sorted(set(need.values())):
+            dests = sorted(d for d, x in need.items() if x == limit)
+            dist, pred = dijkstra(self._reversed, directed=True, indices=dests,
+                                  return_predecessors=True, limit=limit)
+            self.searches += len(dests)
+            for d, dr, pr in zip(dests, np.atleast_2d(dist), np.atleast_2d(pred)):
+                self._trees[d] = (dr, pr, limit)
         out = []
         for o, d in zip(origins, destinations):
             o, d = int(o), int(d)
-            nxt = self._next[d]
+            nxt = self._trees[d][1]
             path = [o]
             while o != d:
                 o = int(nxt[o])
