@@ -287,3 +287,25 @@ def test_pairing_drops_a_vehicle_that_did_not_finish_somewhere():
     assert net.loc[(1.0, "eco-static"), "energy_saved_all_pct"] == pytest.approx(20.0)
     assert net.loc[(1.0, "shortest"), "energy_saved_all_pct"] == pytest.approx(10.0)
     assert net.loc[(1.0, "eco-static"), "paired"] == 2 and net.loc[(1.0, "eco-static"), "pairing_below_90pct"]
+
+
+@pytest.mark.sumo
+def test_the_od_fleet_and_penetration_together(tmp_path):
+    out = tmp_path / "report"
+    assert cli.main(["-q", "compare", str(TEST_CFG), "--penetration", "0,0.5", "--reroute-period", "30",
+                     "--strategies", "shortest,eco-static", "--replications", "1", "--end", "160",
+                     "--out", str(out)]) == 0
+    trips = pd.read_csv(out / "trips.csv")
+    v = pd.read_csv(out / "vehicles.csv")
+    head = pd.read_csv(out / "headline.csv")
+    # the fleet's statistics per case; the fleet is not among the configuration's EVs
+    assert set(head["demand"]) == {"(config) p=0 reroute=30s", "(config) p=0.5 reroute=30s"}
+    assert set(trips["demand"]) == set(head["demand"]) and trips["vehicle"].str.startswith("fleet.").all()
+    assert not v["vehicle"].str.startswith("fleet.").any()
+    assert len(trips) == 2 * 2 * 8  # 2 cases x 2 strategies x the 8 fleet trips
+    # with a fleet, p = 0 differs by strategy (the fleet's routes): one run each
+    routing_df = pd.read_csv(out / "routing.csv")
+    assert len(routing_df) == 4
+    # the same vehicles chosen under both strategies (those that departed in both runs)
+    half = v[v["penetration"] == 0.5].pivot(index="vehicle", columns="strategy", values="routed").dropna()
+    assert half["shortest"].sum() > 20 and (half["shortest"] == half["eco-static"]).all()

@@ -145,7 +145,7 @@ class FleetController:
         if getattr(task, "penetration", None) is not None or getattr(task, "reroute_period_s", 0) > 0:
             from roadload.compare.penetration import NetworkRouting
 
-            self.network = NetworkRouting(self, task)
+            self.network = NetworkRouting(self, task, FLEET_PREFIX)
 
     # -- measurements
     def _measure(self, listener, time_s: float) -> None:

@@ -128,12 +128,10 @@ def network_summary(result, vehicles=None):
         .reset_index(drop=True)
 
 
-def figure_saving_vs_penetration(summary, path, colors) -> None:
+def figure_saving_vs_penetration(summary, path, colors, plt, save) -> None:
     """Energy saved against p = 0 over penetration, with the 95 % band, per strategy
-    (line style: reroute period); panels: all EVs, routed, rest; one row per demand."""
-    from roadload.compare.report import _plt, _save
-
-    plt = _plt()
+    (line style: reroute period); panels: all EVs, routed, rest; one row per demand.
+    ``plt`` and ``save`` are the report's (:mod:`roadload.compare.report`)."""
     demands = list(dict.fromkeys(summary["demand"]))
     periods = sorted(set(summary["reroute_period_s"]))
     styles = ["-", "--", ":", "-."]
@@ -168,7 +166,7 @@ def figure_saving_vs_penetration(summary, path, colors) -> None:
     fig.suptitle("whole-network energy saved against the configuration unchanged "
                  "(paired vehicles; band: 95 % CI over replications)", fontsize=10)
     fig.tight_layout()
-    _save(fig, path)
+    save(fig, path)
 
 
 def _pm(row, m: str, spec: str) -> str:

@@ -55,7 +55,6 @@ from pathlib import Path
 
 import numpy as np
 
-from roadload.compare.fleet import FLEET_PREFIX
 from roadload.errors import UserError
 
 log = logging.getLogger(__name__)
@@ -129,16 +128,19 @@ class NetworkRouting:
     Parameters
     ----------
     fleet : roadload.compare.fleet.FleetController
+    prefix : str
+        The ids of the OD fleet's vehicles start with it.
     task : roadload.compare.engine.RunTask
         ``penetration`` (None: no vehicle of the configuration is routed, and the run
         is not held for them), ``route_threshold`` (:func:`threshold`), ``seed``,
         ``reroute_period_s``.
     """
 
-    def __init__(self, fleet, task):
+    def __init__(self, fleet, task, prefix: str):
         from roadload.routing.search import DestinationTrees
 
         self.fleet = fleet
+        self.prefix = prefix
         self.graph = fleet.graph
         self.seed = task.seed
         self.penetration = task.penetration
@@ -181,7 +183,7 @@ class NetworkRouting:
         want = []  # (vehicle, code, at departure)
         if self.penetration is not None or self.period > 0:
             for vid in conn.departed_ids():
-                if vid.startswith(FLEET_PREFIX):
+                if vid.startswith(self.prefix):
                     if self.period > 0 and vid in fleet.records:
                         self._dest[vid] = fleet.records[vid]["to_code"]
                         heapq.heappush(self._due, (time_s + self.period, vid))

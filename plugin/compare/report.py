@@ -425,7 +425,8 @@ def write_report(result, out_dir: Path) -> dict:
             doc["network"] = _records(network)
             (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
             if not network.empty:
-                whole.figure_saving_vs_penetration(network, tmp / "saving_vs_penetration.png", COLORS)
+                whole.figure_saving_vs_penetration(network, tmp / "saving_vs_penetration.png", COLORS,
+                                                  _plt(), _save)
         if not summary.empty:
             figure_energy_vs_time(summary, tmp / "energy_vs_time.png")
             figure_savings(summary, tmp / "savings_by_od.png")
