@@ -107,7 +107,7 @@ from roadload.compare.engine import CompareOptions, _run_task, plan
 p = plan(CompareOptions(config={str(cfg)!r}, strategies=({strategy!r},), replications=1, seed={seed},
                         od_file="none", penetrations=(1.0,), reroute_periods_s=({period!r},)))
 r = _run_task(p.tasks[0])
-print(json.dumps({{"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], **r["routing"]}}))
+print(json.dumps({{**r["timing"], **r["routing"]}}))
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])

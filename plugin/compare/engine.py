@@ -16,6 +16,12 @@ simulation per process at a time since libsumo allows one, or an existing cluste
 statistics are in :mod:`roadload.compare.statistics`, the files in
 :mod:`roadload.compare.report`.
 
+With ``penetrations`` a share of the configuration's own EV trips is routed as well, and
+with ``reroute_periods_s`` the routed vehicles are re-planned on the way
+(:mod:`roadload.compare.penetration`); each (demand level, penetration, reroute period)
+is a *case*, named in the ``demand`` of the fleet's rows, and the configuration's EVs
+come back as ``vehicles`` (:mod:`roadload.compare.network`).
+
 A run goes on past the configured end until every fleet vehicle has arrived, up to
 ``max_end_s`` (default: the end plus :data:`DEFAULT_OVERTIME_S`); see
 :mod:`roadload.compare.fleet`. Each trip records whether it arrived by the
@@ -153,8 +159,9 @@ def plan(options: CompareOptions) -> Plan:
     ------
     UserError
         An unknown strategy or demand level, ``replications`` or ``jobs`` below 1, a
-        missing file, an unknown vType, an OD pair without a route for its vType, or
-        a ``max_end_s`` before the end.
+        missing file, an unknown vType, an OD pair without a route for its vType, a
+        ``max_end_s`` before the end, a penetration outside [0, 1], a negative reroute
+        period, or (with penetrations) route files without EV trips.
     """
     from roadload.io.net import road_graph
     from roadload.routing import router as routing
@@ -375,15 +382,18 @@ def _run_task(task: RunTask) -> dict:
     if net is not None:
         # the routing of the configuration's vehicles and the re-plans
         extra = {"network_routings": net.routings, "routes_changed": net.changed,
-                 "no_route_found": net.unreachable, "searches": net.searches,
-                 "routing_cpu_s": net.cpu_s}
+                 "no_route_found": net.unreachable, "searches": net.searches}
         controller.clamped += net.clamped
         controller.searched += net.searched
         controller.routes_with_clamp += net.routes_with_clamp
     return {"index": task.index, "trips": trips, "status": result.status,
             "end_time_s": result.end_time_s, "sumo_log": result.sumo_log,
-            "vehicles": vehicles, "wall_s": result.wall_s, "cpu_s": time.process_time() - cpu0,
-            "routing": {**extra,"demand": task.demand, "replication": task.replication,
+            "vehicles": vehicles,
+            # (timings: for bench/bench_penetration.py, never in a report, which would then
+            # depend on the clock)
+            "timing": {"wall_s": result.wall_s, "cpu_s": time.process_time() - cpu0,
+                       "routing_cpu_s": net.cpu_s if net is not None else 0.0},
+            "routing": {"demand": task.demand, "replication": task.replication,
                         "strategy": task.strategy, "routings": controller.routings,
                         "clamped_arcs": controller.clamped, "arcs_searched": controller.searched,
                         "routes_with_clamp": controller.routes_with_clamp,
@@ -391,7 +401,7 @@ def _run_task(task: RunTask) -> dict:
                         "background_kept_out_after_end": controller.background_removed,
                         "run_end_s": result.end_time_s,
                         "measured_traversals": controller.measured_traversals(),
-                        "edges_measured": controller.edges_measured()}}
+                        "edges_measured": controller.edges_measured(), **extra}}
 
 
 def _network_vehicles(task: RunTask, meta, totals, net, end_s: float) -> list:

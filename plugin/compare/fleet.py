@@ -116,7 +116,7 @@ class FleetController:
         self._booked = {}
         self._vtype_code = {}
         # the OD fleet's vTypes and, with a penetration, the configuration's electric ones
-        for vtype in [p.vtype for p in task.pairs] + list(getattr(task, "route_vtypes", ())):
+        for vtype in [p.vtype for p in task.pairs] + list(task.route_vtypes):
             if vtype in self._vtype_code:
                 continue
             params, _ = catalog(vtype)
@@ -142,7 +142,7 @@ class FleetController:
         self._next_update = None
         self._costs_cache = {}
         self.network = None
-        if getattr(task, "penetration", None) is not None or getattr(task, "reroute_period_s", 0) > 0:
+        if task.penetration is not None or task.reroute_period_s > 0:
             from roadload.compare.penetration import NetworkRouting
 
             self.network = NetworkRouting(self, task, FLEET_PREFIX)

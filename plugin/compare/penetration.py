@@ -128,12 +128,12 @@ class NetworkRouting:
     Parameters
     ----------
     fleet : roadload.compare.fleet.FleetController
-    prefix : str
-        The ids of the OD fleet's vehicles start with it.
     task : roadload.compare.engine.RunTask
         ``penetration`` (None: no vehicle of the configuration is routed, and the run
         is not held for them), ``route_threshold`` (:func:`threshold`), ``seed``,
         ``reroute_period_s``.
+    prefix : str
+        The ids of the OD fleet's vehicles start with it.
     """
 
     def __init__(self, fleet, task, prefix: str):

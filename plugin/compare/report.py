@@ -393,7 +393,8 @@ def write_report(result, out_dir: Path) -> dict:
         "OD pairs": len(p.pairs),
         "fleet trips per run": sum(len(q.departures()) for q in p.pairs),
         "end": "none" if end is None else f"{end:g} s (no background vehicle enters after it)",
-        "runs stop at the latest": f"{p.tasks[0].max_end_s:g} s" if p.tasks else "",
+        "runs stop at the latest": ("" if not p.tasks else "when every vehicle has arrived"
+                                    if p.tasks[0].max_end_s is None else f"{p.tasks[0].max_end_s:g} s"),
         "adaptation": (f"interval {opts.adaptation_interval_s} s, "
                        + (f"moving average of {opts.adaptation_steps} samples" if opts.adaptation_steps
                           else f"exponential, weight {opts.adaptation_weight}")),
@@ -418,12 +419,12 @@ def write_report(result, out_dir: Path) -> dict:
         doc = {"settings": {k: _clean(v) for k, v in settings.items()}, "headline_notes": notes,
                "completion_warnings": warnings,
                "headline": _records(headline), "summary": _records(summary), "routing": _records(routing)}
+        if network is not None:
+            doc["network"] = _records(network)
         (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
         if network is not None:
             vehicles.to_csv(tmp / "vehicles.csv", index=False, float_format=FLOAT_FORMAT)
             network.to_csv(tmp / "network.csv", index=False, float_format=FLOAT_FORMAT)
-            doc["network"] = _records(network)
-            (tmp / REPORT_MARKER).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
             if not network.empty:
                 whole.figure_saving_vs_penetration(network, tmp / "saving_vs_penetration.png", COLORS,
                                                   _plt(), _save)
