@@ -293,6 +293,9 @@ ROUTING_COLUMNS = [
     ("last run ended at [s]", _col("last_run_end_s", "{:.0f}")),
     ("edge traversals measured", _col("measured_traversals")),
     ("edges measured per run", _col("edges_measured_per_run", "{:.0f}")),
+    ("routes computed for the configuration's EVs and re-plans", _col("network_routings")),
+    ("... that changed a route", _col("routes_changed")),
+    ("... searches (one serves a destination)", _col("searches")),
 ]
 
 

@@ -85,7 +85,7 @@ def summarize(result):
     strategies = [s for s in STRATEGIES if s in set(result.plan.options.strategies)]
     rows, head_rows = [], []
     if trips.empty:
-        return pd.DataFrame(), pd.DataFrame(), pd.DataFrame(result.routing)
+        return pd.DataFrame(), pd.DataFrame(), routing_table(result)
     ok = trips[trips["paired"]]
     means = dict(energy_wh=("energy_wh", "mean"), travel_time_s=("travel_time_s", "mean"),
                  distance_m=("distance_m", "mean"))
@@ -157,6 +157,9 @@ def routing_table(result):
     routing_df = pd.DataFrame(result.routing)
     if routing_df.empty:
         return routing_df
+    # the configuration's vehicles routed and the re-plans (--penetration, --reroute-period)
+    network = {c: (c, "sum") for c in ("network_routings", "routes_changed", "no_route_found",
+                                       "searches") if c in routing_df.columns}
     routing_df = (routing_df.groupby(["demand", "strategy"])
                   .agg(runs=("routings", "size"), routings=("routings", "sum"),
                        routes_with_clamp=("routes_with_clamp", "sum"),
@@ -165,7 +168,7 @@ def routing_table(result):
                        background_kept_out_after_end=("background_kept_out_after_end", "sum"),
                        last_run_end_s=("run_end_s", "max"),
                        measured_traversals=("measured_traversals", "sum"),
-                       edges_measured_per_run=("edges_measured", "mean")).reset_index())
+                       edges_measured_per_run=("edges_measured", "mean"), **network).reset_index())
     routing_df["clamped_share"] = np.where(routing_df["arcs_searched"] > 0,
                                            routing_df["clamped_arcs"] / routing_df["arcs_searched"].clip(lower=1),
                                            np.nan)
