@@ -4,13 +4,15 @@ Usage::
 
     python bench/bench_penetration.py CFG.sumocfg [--rounds 3] [--seed 1] [--period 60]
                                       [--strategy fastest] [--work DIR]
+                                      [--cross-seeds 2,3 [--cross-only]]
 
 Method
 ------
 Every run is a fresh process, timed from its start to its exit (the report written):
-wall clock with ``time.perf_counter`` around ``subprocess.run`` and CPU time (user +
-system, the process and its waited-for children: compare's Dask worker) from
-``resource.getrusage(RUSAGE_CHILDREN)`` before and after. Four kinds:
+wall clock with ``time.perf_counter``, and CPU time (user + system) summed over the
+process and every process it starts (compare's Dask scheduler and worker, which runs
+the simulation), polled every 0.1 s with psutil (a process's last 0.1 s can be
+missed). Four kinds:
 
 - ``A``: ``roadload -q compare CFG --od none --penetration 0 --strategies S
   --replications 1 --jobs 1`` (the configuration unchanged: one run);
@@ -30,7 +32,8 @@ The routing's share: ``B`` once more in this process's child with the library
 hook (``routing_cpu_s``, the CPU time of its thread: the departures' routes, the
 re-plans, the searches and the ``setRoute`` calls) and the run's CPU and wall time.
 
-Cross-check (the last round's B and D): mean travel time and completion (arrived of
+Cross-check (the last round's B and D, and B and D once more for each of
+``--cross-seeds``): mean travel time and completion (arrived of
 departed) of the EVs under compare's strategy S at p = 1 with rerouting, and under
 SUMO's device, on the same configuration and seed; and of A and C (no routing: the
 same routes, so they should agree closely).
@@ -45,7 +48,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import statistics
 import subprocess
 import sys
@@ -56,15 +58,37 @@ from pathlib import Path
 
 
 def timed(cmd, env=None) -> tuple[float, float]:
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    """Wall and CPU time of a command and every process it starts. The CPU time is
+    polled (psutil, every 0.1 s) over the process tree and summed per process (its own
+    user + system time, last seen): compare's Dask worker, which runs the simulation, is
+    not among the children whose times ``getrusage`` collects."""
+    import psutil
+
+    seen: dict[int, float] = {}
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    root = psutil.Process(proc.pid)
+
+    def poll():
+        try:
+            procs = [root] + root.children(recursive=True)
+        except psutil.NoSuchProcess:
+            return
+        for p in procs:
+            try:
+                t = p.cpu_times()
+                seen[p.pid] = t.user + t.system
+            except psutil.NoSuchProcess:
+                pass
+
+    while proc.poll() is None:
+        poll()
+        time.sleep(0.1)
     wall = time.perf_counter() - t0
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    err = proc.stderr.read()
     if proc.returncode != 0:
-        sys.exit(f"failed ({proc.returncode}): {' '.join(map(str, cmd))}\n{proc.stderr[-2000:]}")
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return wall, cpu
+        sys.exit(f"failed ({proc.returncode}): {' '.join(map(str, cmd))}\n{err[-2000:]}")
+    return wall, sum(seen.values())
 
 
 def tripinfo(path: Path) -> dict:
@@ -123,17 +147,20 @@ def main(argv=None) -> int:
     ap.add_argument("--period", type=float, default=60.0)
     ap.add_argument("--strategy", default="fastest")
     ap.add_argument("--work", type=Path, default=None)
+    ap.add_argument("--cross-seeds", default="", help="further seeds for the cross-check only "
+                    "(B and D once each, untimed), e.g. 2,3")
+    ap.add_argument("--cross-only", action="store_true", help="only the cross-check of --cross-seeds")
     args = ap.parse_args(argv)
     cfg = args.config.resolve()
     work = args.work or Path(tempfile.mkdtemp(prefix="bench-penetration-"))
     work.mkdir(parents=True, exist_ok=True)
     roadload = str(Path(sys.executable).with_name("roadload"))
     sumo = str(binary("sumo"))
-    base = ["-q", "compare", str(cfg), "--od", "none", "--strategies", args.strategy,
-            "--replications", "1", "--jobs", "1", "--seed", str(args.seed)]
     period = f"{args.period:g}"
 
-    def cmd(kind: str, k: int):
+    def cmd(kind: str, k, seed: int = args.seed):
+        base = ["-q", "compare", str(cfg), "--od", "none", "--strategies", args.strategy,
+                "--replications", "1", "--jobs", "1", "--seed", str(seed)]
         if kind == "A":
             return [roadload, *base, "--penetration", "0", "--out", str(work / f"A{k}")]
         if kind == "B":
@@ -141,11 +168,19 @@ def main(argv=None) -> int:
                     "--out", str(work / f"B{k}")]
         extra = (["--device.rerouting.probability", "1", "--device.rerouting.period", period]
                  if kind == "D" else [])
-        return [sumo, "-c", str(cfg), "--seed", str(args.seed), "--no-step-log", "true",
+        return [sumo, "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
                 "--tripinfo-output", str(work / f"{kind}{k}.tripinfo.xml"),
                 "--statistic-output", str(work / f"{kind}{k}.stats.xml"), *extra]
 
     print(f"# {cfg}; host: {os.uname().nodename}; load before: {os.getloadavg()}")
+    extra = [int(x) for x in args.cross_seeds.split(",") if x.strip()]
+    if args.cross_only:
+        for seed in extra:
+            for kind in "BD":
+                timed(cmd(kind, f"s{seed}", seed))
+            cross_check(work, f"s{seed}", f"seed {seed}: {args.strategy} p=1 reroute {period} s "
+                        "vs SUMO's device (B vs D)", "B", "D")
+        return 0
     for kind in "ABCD":  # warm-up (caches, the lane index)
         timed(cmd(kind, 0))
     times = {k: [] for k in "ABCD"}
@@ -172,19 +207,29 @@ def main(argv=None) -> int:
           f"{share['wall_s']:.1f} s), {share['network_routings']} routes computed, "
           f"{share['searches']} searches, {share['routes_changed']} routes changed")
     k = args.rounds
-    for label, ours, theirs in (("no routing (A vs C)", "A", "C"),
-                                (f"{args.strategy} p=1 reroute {period} s vs SUMO's device (B vs D)", "B", "D")):
-        mine, n_mine = compare_trips(work / f"{ours}{k}")
-        sumo_done = tripinfo(work / f"{theirs}{k}.tripinfo.xml")
-        n_sumo = departed(work / f"{theirs}{k}.stats.xml")
-        both = sorted(set(mine) & set(sumo_done))
-        print(f"cross-check, {label}: completion {len(mine)}/{n_mine} against {len(sumo_done)}/{n_sumo}; "
-              f"mean travel time {statistics.fmean(mine.values()):.1f} s against "
-              f"{statistics.fmean(sumo_done.values()):.1f} s; over the {len(both)} vehicles arrived in "
-              f"both: {statistics.fmean(mine[v] for v in both):.1f} s against "
-              f"{statistics.fmean(sumo_done[v] for v in both):.1f} s")
+    cross_check(work, k, f"seed {args.seed}: no routing (A vs C)", "A", "C")
+    cross_check(work, k, f"seed {args.seed}: {args.strategy} p=1 reroute {period} s vs SUMO's "
+                "device (B vs D)", "B", "D")
+    for seed in extra:
+        for kind in "BD":
+            timed(cmd(kind, f"s{seed}", seed))
+        cross_check(work, f"s{seed}", f"seed {seed}: {args.strategy} p=1 reroute {period} s "
+                    "vs SUMO's device (B vs D)", "B", "D")
     print(f"# files in {work}")
     return 0
+
+
+def cross_check(work: Path, k, label: str, ours: str, theirs: str) -> None:
+    """Completion and mean travel times of a compare run and a SUMO run."""
+    mine, n_mine = compare_trips(work / f"{ours}{k}")
+    sumo_done = tripinfo(work / f"{theirs}{k}.tripinfo.xml")
+    n_sumo = departed(work / f"{theirs}{k}.stats.xml")
+    both = sorted(set(mine) & set(sumo_done))
+    print(f"cross-check, {label}: completion {len(mine)}/{n_mine} against {len(sumo_done)}/{n_sumo}; "
+          f"mean travel time {statistics.fmean(mine.values()):.1f} s against "
+          f"{statistics.fmean(sumo_done.values()):.1f} s; over the {len(both)} vehicles arrived in "
+          f"both: {statistics.fmean(mine[v] for v in both):.1f} s against "
+          f"{statistics.fmean(sumo_done[v] for v in both):.1f} s", flush=True)
 
 
 if __name__ == "__main__":
