@@ -245,7 +245,7 @@ class NetworkRouting:
                       for vid, edges, index, k, origin, dest, first in items]
             paths = trees.routes([it[4] for it in items], [it[5] for it in items], costs, bounds)
             if self.fleet.strategy in ("fastest", "eco-dynamic"):
-                n = len(self.fleet._routers[code]._arcs)
+                n = len(self.fleet._routers[code].arcs)
                 self.clamped += trees.clamped * len(items)
                 self.searched += n * len(items)
                 self.routes_with_clamp += len(items) if trees.clamped else 0
