@@ -188,17 +188,17 @@ def html_section(summary) -> str:
             ("penetration", lambda r: f"{100 * r['penetration']:g} %"),
             ("reroute period [s]", lambda r: f"{r['reroute_period_s']:g}"),
             ("strategy", lambda r: str(r["strategy"])),
-            ("EVs routed / all", lambda r: f"{r['routed']} / {r['vehicles']}"),
-            ("completed", lambda r: str(r["completed"])),
+            ("EV trips routed / all (all replications)", lambda r: f"{r['routed']} / {r['vehicles']}"),
+            ("completed (all replications)", lambda r: str(r["completed"])),
             ("paired (share)", lambda r: f"{r['paired']} ({100 * r['paired_share']:.0f} %)"
              + (" ⚠" if r["pairing_below_90pct"] else "")),
-            ("energy, all [kWh]", lambda r: _pm(r, "energy_all_kwh", "{:.1f}")),
+            ("energy, all, per run [kWh]", lambda r: _pm(r, "energy_all_kwh", "{:.1f}")),
             ("saved, all [%]", lambda r: _pm(r, "energy_saved_all_pct", "{:.2f}")),
             ("saved, routed [%]", lambda r: _pm(r, "energy_saved_routed_pct", "{:.2f}")),
             ("saved, rest [%]", lambda r: _pm(r, "energy_saved_rest_pct", "{:.2f}")),
-            ("travel time, all [h]", lambda r: _pm(r, "travel_time_all_h", "{:.1f}")),
+            ("travel time, all, per run [h]", lambda r: _pm(r, "travel_time_all_h", "{:.1f}")),
             ("time change, all [%]", lambda r: _pm(r, "time_change_all_pct", "{:+.2f}")),
-            ("vehicle-km", lambda r: f"{r['vehicle_km']:.0f}"),
+            ("vehicle-km per run", lambda r: f"{r['vehicle_km']:.0f}"),
             ("teleports", lambda r: str(r["teleports"])),
             ("re-plans that changed a route", lambda r: str(r["reroutes"]))]
     head = "".join(f"<th>{html.escape(h)}</th>" for h, _ in cols)
