@@ -199,8 +199,8 @@ def html_section(summary) -> str:
             ("travel time, all, per run [h]", lambda r: _pm(r, "travel_time_all_h", "{:.1f}")),
             ("time change, all [%]", lambda r: _pm(r, "time_change_all_pct", "{:+.2f}")),
             ("vehicle-km per run", lambda r: f"{r['vehicle_km']:.0f}"),
-            ("teleports", lambda r: str(r["teleports"])),
-            ("re-plans that changed a route", lambda r: str(r["reroutes"]))]
+            ("teleports (all replications)", lambda r: str(r["teleports"])),
+            ("re-plans that changed a route (all replications)", lambda r: str(r["reroutes"]))]
     head = "".join(f"<th>{html.escape(h)}</th>" for h, _ in cols)
     body = "".join(
         ("<tr class='flag'>" if r["pairing_below_90pct"] else "<tr>")
