@@ -309,3 +309,17 @@ def test_the_od_fleet_and_penetration_together(tmp_path):
     # the same vehicles chosen under both strategies (those that departed in both runs)
     half = v[v["penetration"] == 0.5].pivot(index="vehicle", columns="strategy", values="routed").dropna()
     assert half["shortest"].sum() > 20 and (half["shortest"] == half["eco-static"]).all()
+
+
+@pytest.mark.sumo
+def test_the_same_inputs_give_a_byte_identical_network_report(tmp_path):
+    args = ["-q", "compare", str(TEST_CFG), "--od", "none", "--penetration", "0,0.5",
+            "--reroute-period", "20", "--strategies", "fastest", "--replications", "1",
+            "--end", "60"]
+    for name in ("a", "b"):
+        assert cli.main([*args, "--out", str(tmp_path / name)]) == 0
+    files = sorted(p.name for p in (tmp_path / "a").iterdir())
+    assert {"vehicles.csv", "network.csv", "saving_vs_penetration.png", "compare.json"} <= set(files)
+    for name in files:
+        if name != "sumo.log":  # (where SUMO may write its timings)
+            assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
