@@ -105,8 +105,11 @@ def main(options) -> int:
     out = check_destination(options.out, marker=REPORT_MARKER)  # fail before the simulations
     opts = options_from(options)
     p = plan(opts)
-    log.info("%d simulations (%d demand level(s) x %d replication(s) x %d strategies), %d at a time",
-             len(p.tasks), len(p.demands), opts.replications, len(opts.strategies), opts.jobs)
+    log.info("%d simulations (%d %s x %d replication(s) x %d strategies%s), %d at a time",
+             len(p.tasks), len(p.demands), "case(s)" if opts.penetrations is not None or
+             opts.reroute_periods_s != (0.0,) else "demand level(s)", opts.replications,
+             len(opts.strategies), "; p = 0 once per replication" if any(t.shared for t in p.tasks)
+             else "", opts.jobs)
     result = execute(p)
     doc = write_report(result, out)
     if options.json:
