@@ -16,6 +16,12 @@ simulation per process at a time since libsumo allows one, or an existing cluste
 statistics are in :mod:`roadload.compare.statistics`, the files in
 :mod:`roadload.compare.report`.
 
+With ``penetrations`` a share of the configuration's own EV trips is routed as well, and
+with ``reroute_periods_s`` the routed vehicles are re-planned on the way
+(:mod:`roadload.compare.penetration`); each (demand level, penetration, reroute period)
+is a *case*, named in the ``demand`` of the fleet's rows, and the configuration's EVs
+come back as ``vehicles`` (:mod:`roadload.compare.network`).
+
 A run goes on past the configured end until every fleet vehicle has arrived, up to
 ``max_end_s`` (default: the end plus :data:`DEFAULT_OVERTIME_S`); see
 :mod:`roadload.compare.fleet`. Each trip records whether it arrived by the
@@ -36,6 +42,7 @@ from __future__ import annotations
 import logging
 import math
 import tempfile
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -43,6 +50,7 @@ import numpy as np
 
 from roadload.compare.fleet import FLEET_PREFIX, STRATEGIES, FleetController, speed_kwargs
 from roadload.compare.od import ODPair, od_file_for, read_od_pairs
+from roadload.compare.penetration import route_file_evs, threshold
 from roadload.errors import UserError
 from roadload.io.sumo_tools import check_sumo_options
 from roadload.physics.battery import J_PER_WH
@@ -101,6 +109,8 @@ class CompareOptions:
     progress: bool | None = None     # None: only on a terminal
     scheduler: str | None = None     # a Dask scheduler's address (None: a local cluster)
     sumo_args: tuple = ()            # SUMO's own options, for every run (checked by plan)
+    penetrations: tuple | None = None  # shares of the configuration's EV trips routed
+    reroute_periods_s: tuple = (0.0,)  # re-plan every S s (0: at departure only)
 
 
 @dataclass(frozen=True)
@@ -123,6 +133,12 @@ class RunTask:
     stop_model: object
     backend: str
     sumo_args: tuple                 # SUMO's own options (after roadload's)
+    level: str = ""                  # the demand level ("" for the configuration's files)
+    penetration: float | None = None  # share of the configuration's EV trips routed
+    route_threshold: float = -1.0    # ... those whose draw is at most this
+    reroute_period_s: float = 0.0    # re-plan every S s (0: at departure only)
+    route_vtypes: tuple = ()         # the configuration's electric vTypes (penetration)
+    shared: bool = False             # p = 0 without a fleet: one run serves every strategy
 
 
 @dataclass
@@ -135,6 +151,8 @@ class Plan:
     pairs: list
     demands: tuple
     tasks: list
+    cases: list = field(default_factory=list)  # (label, level, penetration, reroute period)
+    routed_trips: dict = field(default_factory=dict)  # level -> EV trips that can be routed
 
 
 def plan(options: CompareOptions) -> Plan:
@@ -144,8 +162,9 @@ def plan(options: CompareOptions) -> Plan:
     ------
     UserError
         An unknown strategy or demand level, ``replications`` or ``jobs`` below 1, a
-        missing file, an unknown vType, an OD pair without a route for its vType, or
-        a ``max_end_s`` before the end.
+        missing file, an unknown vType, an OD pair without a route for its vType, a
+        ``max_end_s`` before the end, a penetration outside [0, 1], a negative reroute
+        period, or (with penetrations) route files without EV trips.
     """
     from roadload.io.net import road_graph
     from roadload.routing import router as routing
@@ -179,8 +198,25 @@ def plan(options: CompareOptions) -> Plan:
     for d in demands:
         if not demand_file(config, d).is_file():
             raise UserError(f"demand level '{d}': no file {demand_file(config, d).name} next to {config}")
-    od_path = Path(options.od_file) if options.od_file else od_file_for(config)
-    pairs = read_od_pairs(od_path)
+    network = options.penetrations is not None
+    periods = tuple(float(x) for x in (options.reroute_periods_s or (0.0,)))
+    for period in periods:
+        if not (period >= 0 and math.isfinite(period)):
+            raise UserError(f"--reroute-period must be a number of seconds >= 0, got {_num(period)}")
+    if network:
+        if not options.penetrations:
+            raise UserError("--penetration: no share given")
+        for share in options.penetrations:
+            if not 0.0 <= share <= 1.0:
+                raise UserError(f"--penetration must be a share in [0, 1], got {_num(share)}")
+    no_od = options.od_file is not None and str(options.od_file).lower() == "none"
+    od_path = Path(options.od_file) if options.od_file and not no_od else od_file_for(config)
+    if no_od or (network and options.od_file is None and not od_path.is_file()):
+        pairs = []  # penetration alone: no OD fleet
+        if not network:
+            raise UserError("--od none without --penetration: there is nothing to route")
+    else:
+        pairs = read_od_pairs(od_path)
     catalog = VTypeCatalog(files.route_files + files.additional_files)
     graph = road_graph(files.net_file)
     stops = options.stop_model or routing.StopModel()
@@ -215,25 +251,47 @@ def plan(options: CompareOptions) -> Plan:
                                                **speed_kwargs(d.attrs, d.where))
         eco = router.route(p.from_edge, p.to_edge, static[key])
         log.debug("odPair %s: shortest %d edges, eco-static %d edges", p.id, len(short.edges), len(eco.edges))
-    last = max(p.departures()[-1] for p in pairs)
+    last = max((p.departures()[-1] for p in pairs), default=0.0)
     max_end_s = options.max_end_s
-    if max_end_s is None:
+    if max_end_s is None and (end_s is not None or pairs):
         max_end_s = (end_s if end_s is not None else last) + DEFAULT_OVERTIME_S
     tasks = []
     levels = demands or ("",)
-    for demand in levels:
+    routable, route_vtypes = _routable_trips(config, files, levels, graph) if network else ({}, {})
+    multi = network or periods != (0.0,)
+    cases = [(case_label(level, share, period, multi), level, share, period)
+             for level in levels for share in (options.penetrations if network else (None,))
+             for period in periods]
+    shared_done = set()
+    limits = {}
+    for label, level, share, period in cases:
         for r in range(options.replications):
-            for s in options.strategies:
-                tasks.append(RunTask(len(tasks), str(config), demand,
-                                     str(demand_file(config, demand)) if demand else "", r,
-                                     options.seed + r, s, tuple(pairs), end_s, max_end_s,
+            seed = options.seed + r
+            # p = 0 without an OD fleet routes nothing: one run serves every strategy and period
+            shared = network and share == 0 and not pairs
+            if shared:
+                if (level, r) in shared_done:
+                    continue
+                shared_done.add((level, r))
+            if network and (level, r, share) not in limits:
+                limits[(level, r, share)] = threshold(seed, routable[level][0], share)
+            for s in options.strategies[:1] if shared else options.strategies:
+                tasks.append(RunTask(len(tasks), str(config), label,
+                                     str(demand_file(config, level)) if level else "", r,
+                                     seed, s, tuple(pairs), end_s, max_end_s,
                                      options.adaptation_interval_s, options.adaptation_weight,
                                      options.adaptation_steps, stops, options.backend,
-                                     tuple(options.sumo_args)))
+                                     tuple(options.sumo_args),
+                                     level=level, penetration=share,
+                                     route_threshold=limits.get((level, r, share), -1.0),
+                                     reroute_period_s=0.0 if shared else period,
+                                     route_vtypes=route_vtypes.get(level, ()), shared=shared))
     # smoother settings are checked here too, before anything runs
     routing.CostSmoother(np.zeros(1), options.adaptation_interval_s, options.adaptation_weight,
                          options.adaptation_steps)
-    return Plan(options, config, files.net_file, pairs, levels, tasks)
+    return Plan(options, config, files.net_file, pairs,
+                tuple(c[0] for c in cases) if multi else levels, tasks, cases,
+                {level: len(ids) + flows for level, (ids, flows) in routable.items()})
 
 
 def _own_sumo_options(options: CompareOptions) -> dict:
@@ -247,6 +305,40 @@ def _own_sumo_options(options: CompareOptions) -> dict:
 
 def _num(x: float) -> str:
     return f"{x:g}"
+
+
+def case_label(level: str, penetration: float | None, period_s: float, multi: bool) -> str:
+    """The name of one case of the comparison: the demand level, and with a penetration
+    or rerouting its share and period ("(config) p=0.5 reroute=60s")."""
+    if not multi:
+        return level
+    text = level or "(config)"
+    if penetration is not None:
+        text += f" p={penetration:g}"
+    return text + f" reroute={period_s:g}s"
+
+
+def _routable_trips(config: Path, files, levels, graph) -> tuple[dict, dict]:
+    """Per demand level: (EV trip ids, EV flows) of its route files, and their vTypes;
+    a level without any EV trip is an error."""
+    from roadload.routing import router as routing
+    from roadload.sim.runner import VTypeCatalog
+
+    trips, vtypes = {}, {}
+    for level in levels:
+        rfiles = (demand_file(config, level),) if level else tuple(files.route_files)
+        catalog = VTypeCatalog(rfiles + tuple(files.additional_files))
+        ids, flows, types = route_file_evs(
+            rfiles, lambda t: t in catalog.defs and catalog.defs[t].electric)
+        if not ids and not flows:
+            raise UserError("--penetration: no EV trips to route (no <vehicle>, <trip> or <flow> "
+                            "of an electric vType)", where=", ".join(str(f) for f in rfiles) or str(config))
+        for t in types:
+            catalog(t)  # a broken electric vType fails here, before anything runs
+            routing.Router(graph, catalog.defs[t].attrs.get("vClass", "passenger"))
+        trips[level] = (ids, flows)
+        vtypes[level] = tuple(sorted(types))
+    return trips, vtypes
 
 
 # ------------------------------------------------------------------ one run
@@ -265,9 +357,11 @@ def _run_task(task: RunTask) -> dict:
 
     files = read_sumocfg(Path(task.config))
     graph = road_graph(files.net_file)
-    catalog = VTypeCatalog(files.route_files + files.additional_files)
+    own = (Path(task.route_file),) if task.route_file else ()
+    catalog = VTypeCatalog(files.route_files + own + files.additional_files)
     controller = FleetController(task, graph, catalog)
     sumo_args = (["--route-files", task.route_file] if task.route_file else []) + list(task.sumo_args)
+    cpu0 = time.process_time()
     with tempfile.TemporaryDirectory(prefix="roadload-compare-") as tmp:
         result = run(RunOptions(config=task.config, end_s=task.end_s, seed=task.seed,
                                 sumo_args=tuple(sumo_args), progress=False,
@@ -296,8 +390,23 @@ def _run_task(task: RunTask) -> dict:
                            energy=dict.fromkeys(("battery",) + ENERGY_PARTS, 0.0),
                            teleports=0, end_s=end))
     unrouted = len(controller._schedule) - controller._next
+    net = controller.network
+    vehicles = _network_vehicles(task, meta, totals, net, end) if task.penetration is not None else []
+    extra = {}
+    if net is not None:
+        # the routing of the configuration's vehicles and the re-plans
+        extra = {"network_routings": net.routings, "routes_changed": net.changed,
+                 "no_route_found": net.unreachable, "searches": net.searches}
+        controller.clamped += net.clamped
+        controller.searched += net.searched
+        controller.routes_with_clamp += net.routes_with_clamp
     return {"index": task.index, "trips": trips, "status": result.status,
             "end_time_s": result.end_time_s, "sumo_log": result.sumo_log,
+            "vehicles": vehicles,
+            # (timings: for bench/bench_penetration.py, never in a report, which would then
+            # depend on the clock)
+            "timing": {"wall_s": result.wall_s, "cpu_s": time.process_time() - cpu0,
+                       "routing_cpu_s": net.cpu_s if net is not None else 0.0},
             "routing": {"demand": task.demand, "replication": task.replication,
                         "strategy": task.strategy, "routings": controller.routings,
                         "clamped_arcs": controller.clamped, "arcs_searched": controller.searched,
@@ -306,7 +415,33 @@ def _run_task(task: RunTask) -> dict:
                         "background_kept_out_after_end": controller.background_removed,
                         "run_end_s": result.end_time_s,
                         "measured_traversals": controller.measured_traversals(),
-                        "edges_measured": controller.edges_measured()}}
+                        "edges_measured": controller.edges_measured(), **extra}}
+
+
+def _network_vehicles(task: RunTask, meta, totals, net, end_s: float) -> list:
+    """One row per EV of the configuration (not the OD fleet) that departed in the run."""
+    rows = []
+    base = {"demand": task.level or "(config)", "penetration": task.penetration,
+            "reroute_period_s": task.reroute_period_s, "replication": task.replication,
+            "seed": task.seed, "strategy": task.strategy}
+    routed = net.routed if net is not None else {}
+    reroutes = net.reroutes if net is not None else {}
+    for i, m in enumerate(meta):
+        vid = m["vehicle_id"]
+        if vid.startswith(FLEET_PREFIX):
+            continue
+        done = m.get("status") == "arrived"
+        arrival = float(m["arrival_s"]) if done else math.nan
+        depart = float(m["depart_s"])
+        rows.append({**base, "vehicle": vid, "vtype": m.get("vtype", ""),
+                     "routed": vid in routed, "depart_s": depart, "arrival_s": arrival,
+                     "travel_time_s": arrival - depart if done else math.nan,
+                     "distance_m": float(totals["distance_m"][i]),
+                     "energy_wh": float(totals["battery_j"][i]) / J_PER_WH,
+                     "teleports": int(totals["teleports"][i]), "completed": done,
+                     "arrived_by_end": done and arrival < end_s - 1e-6,
+                     "reroutes": reroutes.get(vid, 0)})
+    return rows
 
 
 def _trip(base: dict, vid: str, rec: dict, *, depart_s, arrival_s, distance_m, energy,
@@ -337,6 +472,7 @@ class CompareResult:
     sumo_logs: list = field(default_factory=list)
     interrupted: bool = False        # Ctrl-C: the runs below were not run
     runs_not_run: int = 0
+    vehicles: list = field(default_factory=list)  # the configuration's EVs (--penetration)
 
 
 def execute(p: Plan, store=None) -> CompareResult:
@@ -450,5 +586,16 @@ def collect(p: Plan, results: list) -> CompareResult:
     order = {s: i for i, s in enumerate(STRATEGIES)}
     trips.sort(key=lambda t: (t["demand"], t["od"], order[t["strategy"]], t["replication"], t["vehicle"]))
     logs = [(p.tasks[r["index"]], r["sumo_log"]) for r in results]
+    vehicles = []
+    for r in results:
+        task = p.tasks[r["index"]]
+        rows = r.get("vehicles", [])
+        if task.shared:  # p = 0 without a fleet: the same run for every strategy and period
+            periods = sorted({c[3] for c in p.cases if c[1] == task.level and c[2] == 0})
+            rows = [{**v, "strategy": s, "reroute_period_s": period}
+                    for s in p.options.strategies for period in periods for v in rows]
+        vehicles.extend(rows)
+    vehicles.sort(key=lambda v: (v["demand"], v["penetration"], v["reroute_period_s"],
+                                 order[v["strategy"]], v["replication"], v["vehicle"]))
     return CompareResult(p, trips, [r["routing"] for r in results],
-                         sum(r["status"] != "complete" for r in results), logs)
+                         sum(r["status"] != "complete" for r in results), logs, vehicles)

@@ -653,6 +653,11 @@ class Router:
         self._cache_key = costs
         self._trees = {}
 
+    @property
+    def arcs(self) -> np.ndarray:
+        """The arcs searched: those whose lanes allow the class (indices into the graph's)."""
+        return self._arcs
+
     def tree(self, origin: int, costs: EdgeCosts):
         """Reduced distances and predecessors from one origin edge code."""
         self._prepare(costs)
