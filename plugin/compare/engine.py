@@ -598,4 +598,4 @@ def collect(p: Plan, results: list) -> CompareResult:
     vehicles.sort(key=lambda v: (v["demand"], v["penetration"], v["reroute_period_s"],
                                  order[v["strategy"]], v["replication"], v["vehicle"]))
     return CompareResult(p, trips, [r["routing"] for r in results],
-                         sum(r["status"] != "complete" for r in results), logs, vehicles)
+                         sum(r["status"] != "complete" for r in results), logs, vehicles=vehicles)
