@@ -318,7 +318,7 @@ def test_the_same_inputs_give_a_byte_identical_network_report(tmp_path):
             "--end", "60"]
     for name in ("a", "b"):
         assert cli.main([*args, "--out", str(tmp_path / name)]) == 0
-    files = sorted(p.name for p in (tmp_path / "a").iterdir())
+    files = sorted(p.name for p in (tmp_path / "a").iterdir() if p.is_file())  # (not store/)
     assert {"vehicles.csv", "network.csv", "saving_vs_penetration.png", "compare.json"} <= set(files)
     for name in files:
         if name != "sumo.log":  # (where SUMO may write its timings)
