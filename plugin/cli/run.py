@@ -40,6 +40,15 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-figures", action="store_true", help="draw no figures")
     parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo",
                         help="SUMO in this process (libsumo) or a sumo process (traci)")
+    add_limits_argument(parser)
+
+
+def add_limits_argument(parser) -> None:
+    """``--limits`` (``run`` and ``compare``)."""
+    parser.add_argument("--limits", choices=("off", "enforce"), default="off",
+                        help="enforce: SUMO may not accelerate a vehicle beyond what its "
+                             "drivetrain allows (MMPEVEM torque/power limits, an Energy "
+                             "vType's maximumPower); default off (docs/vehicles.md)")
 
 
 def add_model_arguments(parser) -> None:
@@ -129,7 +138,7 @@ def main(options) -> int:
                        wind_from_deg=options.wind_from_deg, grade_source=options.grade_source,
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
-                       backend=options.backend)
+                       backend=options.backend, limits=options.limits)
     # the report modules load on the other core while SUMO steps (pandas for the traces,
     # matplotlib for the figures); an error of the run waits for them too (no thread
     # left importing while the process exits)
@@ -156,7 +165,7 @@ def write_run_reports(result, out, fig_vehicle=None) -> Path:
         fig_vehicle=fig_vehicle, text_files={"sumo.log": result.sumo_log},
         source="run", config=str(result.files.config), net_file=str(result.files.net_file),
         surfaces=result.options.surfaces, sumo_warnings=result.sumo_warnings,
-        wall_s=round(result.wall_s, 3))
+        limits=result.info.get("limits", {"mode": "off"}), wall_s=round(result.wall_s, 3))
 
 
 def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_files=None,
@@ -210,6 +219,10 @@ def print_summary(summary: dict, path: Path) -> None:
               f"{d['friction_brake_wh_total']:.1f} Wh; {d['vehicles_at_a_motoring_limit']} "
               f"reached a motoring limit (traction deficit "
               f"{d['traction_deficit_wh_total']:.1f} Wh)")
+    lim = summary.get("limits") or {}
+    if lim.get("mode") == "enforce":
+        print(f"  drivetrain limits enforced: {lim['vehicles_limited']} vehicles limited in "
+              f"{lim['limited_vehicle_steps']} vehicle-steps")
     if summary["depleted_vehicles"]:
         print(f"  {summary['depleted_vehicles']} batteries ran out (see vehicles.csv)")
     for k, v in summary["skipped_by_vtype"].items():

@@ -55,6 +55,7 @@ from __future__ import annotations
 import contextlib
 import io
 import logging
+import math
 import os
 import subprocess
 import sys
@@ -677,6 +678,46 @@ def read_vtype(conn: Connection, type_id: str, param_keys) -> tuple[dict, dict]:
         if val != "":
             params[key] = val
     return attrs, params
+
+
+def vtype_limits(conn: Connection, type_id: str) -> tuple[float, float, float]:
+    """What :class:`roadload.sim.limits.DrivetrainLimiter` needs of a vType, as SUMO
+    loaded it: ``accel`` [m/s²], ``length`` [m] and the ``maximumPower`` param [W]
+    (inf where it is not set)."""
+    t = conn.api.vehicletype
+    raw = t.getParameter(type_id, "maximumPower")
+    try:
+        power = float(raw) if raw != "" else math.inf
+    except ValueError:
+        raise UserError(f"vType '{type_id}': parameter 'maximumPower' is not a number: "
+                        f"'{raw}'") from None
+    if not power > 0:
+        raise UserError(f"vType '{type_id}': parameter 'maximumPower' must be > 0 W, got {raw}")
+    return float(t.getAccel(type_id)), float(t.getLength(type_id)), power
+
+
+def set_accels(conn: Connection, ids, accels_mps2) -> None:
+    """``vehicle.setAccel`` for each vehicle: its maximum acceleration [m/s²] from the
+    next step on (SUMO gives the vehicle a vType of its own, ``type@vehicle``; its
+    car-following model keeps every other decision)."""
+    f = conn.api.vehicle.setAccel
+    for vid, a in zip(ids, accels_mps2):
+        f(vid, a)
+
+
+def hold_speeds(conn: Connection, ids, speeds_mps) -> None:
+    """``vehicle.setSpeed`` for each vehicle [m/s], in the default speed mode (SUMO still
+    keeps to the safe speed and the deceleration bounds)."""
+    f = conn.api.vehicle.setSpeed
+    for vid, v in zip(ids, speeds_mps):
+        f(vid, v)
+
+
+def release_speeds(conn: Connection, ids) -> None:
+    """Give the speed back to SUMO's model (``vehicle.setSpeed(id, -1)``)."""
+    f = conn.api.vehicle.setSpeed
+    for vid in ids:
+        f(vid, -1.0)
 
 
 def vehicle_ids(conn: Connection) -> set:

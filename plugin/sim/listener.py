@@ -427,6 +427,9 @@ class RoadLoadListener(EnergyBook):
         self.lane_rereads = 0  # vehicle reads of lane and position with "on-change"
         self.lane_predictions = 0  # ... and vehicles moved on to a junction lane's successor
         self.lane_checks = 0  # ... and positions read to check the advanced ones
+        #: hooks that read :meth:`step_state` set this (the step leaves its state in the
+        #: compute set)
+        self.keep_step_state = False
         # the lane is read again from this position on: the shortest lane of its edge
         # (lanes of one edge may differ in length), less a margin; an unknown lane
         # (code −1, the last entry) every step
@@ -559,6 +562,8 @@ class RoadLoadListener(EnergyBook):
             code, pos_m, lane_ids = self.lane_codes(st.lane_ids), st.pos_m, st.lane_ids
         n_dep = len(self.depletions)
         self.stepper.account(time_s, st, code, pos_m, lane_ids, traced)
+        if self.keep_step_state:
+            self._keep_step_state(st, code, pos_m, on_change)
         if pos_m is None and len(self.depletions) > n_dep:  # the place of a depletion
             new = self.depletions[n_dep:]
             pos = self.reader.positions([d["vehicle_id"] for d in new])
@@ -566,6 +571,39 @@ class RoadLoadListener(EnergyBook):
                 d["pos_m"] = p
                 self.table.depleted_pos_m[self._slot_of[d["vehicle_id"]]] = p
                 log_depletion(d)
+
+    def _keep_step_state(self, st, code, pos_m, on_change: bool) -> None:
+        """Leave the step's speeds, lanes and positions in the compute set's columns for
+        :meth:`step_state` (with ``"on-change"`` the lane columns are already the step's)."""
+        cs = self._cs
+        cs.col("last_speed")[:] = st.speed_mps
+        if not on_change:
+            cs.col("lane_code")[:] = code
+            if pos_m is not None:
+                cs.col("lane_pos")[:] = pos_m
+
+    def step_state(self):
+        """The vehicles computed from the next step on, after the step just processed
+        (for hooks that act on SUMO, :class:`roadload.sim.limits.DrivetrainLimiter`;
+        set ``keep_step_state``): (ids, vType index, speed [m/s], lane code (−1:
+        unknown), lane position [m] or None when positions are not read). Arrays are
+        views, valid until the next step."""
+        cs = self._cs
+        pos = cs.col("lane_pos") if self.lane_reads == "on-change" or self._need_pos else None
+        return cs.ids, cs.col("vtype"), cs.col("last_speed"), cs.col("lane_code"), pos
+
+    def row_of(self, vehicle_id: str) -> int | None:
+        """The row of a vehicle in :meth:`step_state` (None: not computed now)."""
+        return self._cs.pos.get(vehicle_id)
+
+    def type_params(self) -> list:
+        """(VehicleParams, vType id) of every vType index of :meth:`step_state`."""
+        ids = {i: t for t, i in self._types.items() if i is not None}
+        return [(p, ids[i]) for i, p in enumerate(self._type_list)]
+
+    def rolling_factors(self):
+        """The road surfaces' factors on the rolling coefficient per edge code, or None."""
+        return self._roll_factor
 
     def _read_state(self, time_s: float, read):
         """``read()`` (the compute set's state); where a vehicle was removed between steps

@@ -223,6 +223,7 @@ class RunOptions:
     hooks: tuple = ()
     log_path: Path | None = None
     max_end_s: float | None = None        # never step past this time [s] (None: no cap)
+    limits: str = "off"                   # "enforce": SUMO honours the drivetrains (sim.limits)
 
 
 @dataclass
@@ -277,6 +278,10 @@ def prepare(options: RunOptions):
 def run(options: RunOptions) -> RunResult:
     """Run one simulation with the road-load listener; see the module notes."""
     t0 = time.perf_counter()
+    from roadload.sim.limits import LIMIT_MODES
+
+    if options.limits not in LIMIT_MODES:
+        raise UserError(f"unknown limits mode '{options.limits}' ({', '.join(LIMIT_MODES)})")
     keep_freed_memory()  # steps reuse their arrays' memory (also in compare's workers)
     files, catalog, lanes, factors = prepare(options)
     log_path = options.log_path
@@ -293,13 +298,21 @@ def run(options: RunOptions) -> RunResult:
         raise
 
     status = "complete"
+    info = {}
     try:
         catalog.conn = conn
+        hooks = tuple(options.hooks)
+        limiter = None
+        if options.limits == "enforce":
+            from roadload.sim.limits import DrivetrainLimiter
+
+            limiter = DrivetrainLimiter(conn)
+            hooks = (limiter,) + hooks  # before the hooks that act on the fleet
         listener = RoadLoadListener(
             conn, lanes, catalog, settings=options.settings,
             wind_speed_mps=options.wind_speed_mps, wind_from_deg=options.wind_from_deg,
             grade_source=options.grade_source, rolling_factor=factors,
-            trace=options.trace, hooks=options.hooks, accel_source=options.accel_source,
+            trace=options.trace, hooks=hooks, accel_source=options.accel_source,
             exact_climb=options.exact_climb, lane_reads=options.lane_reads,
             fused=options.compiled)
         end = conn.end_time_s()
@@ -319,6 +332,7 @@ def run(options: RunOptions) -> RunResult:
             bar.close()
         listener.finish()
         end_time = listener.time_s
+        info["limits"] = limiter.summary() if limiter is not None else {"mode": "off"}
     finally:
         conn.close()
     errors, warnings = adapter.sumo_messages(conn.log_path)
@@ -329,4 +343,4 @@ def run(options: RunOptions) -> RunResult:
         log.info("SUMO reported %d warnings (teleports and the like); they are in the "
                  "report's sumo.log", len(warnings))
     return RunResult(listener, files, status, end_time, time.perf_counter() - t0,
-                     len(warnings), options, text)
+                     len(warnings), options, text, info)

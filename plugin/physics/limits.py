@@ -1,0 +1,173 @@
+"""The highest acceleration a drivetrain allows in the next step (``--limits enforce``).
+
+Pure NumPy, no simulator import. :mod:`roadload.sim.limits` calls
+:func:`max_acceleration` every step for the vehicles whose vType has limits and hands
+the result to SUMO (through :mod:`roadload.sim.adapter`) wherever it is below what
+SUMO's car-following model may ask for; docs/vehicles.md, "Drivetrain limits in
+traffic", describes the loop.
+
+The step is the one the energy book charges (MODEL-NOTES, "SUMO facts"; both
+integration rules): SUMO moves a vehicle from v0 to v_end = v0 + a·Δt, the energy
+models book it with a = (v_end − v0)/Δt and turn the motor at the step's mean speed
+v̄ = v0 + a·Δt/2 (the midpoint rule's evaluation speed; SUMO's MMPEVEM's
+v̄ = v − a·Δt/2 is the same speed). At that speed the wheels need
+
+    F(a) = m_i·a + w·m·g·sin θ + c_rr·m·g·cos θ + ½ρ·c_d·A·v̄²          [N]
+
+(m_i = m + m_rot; MODEL-NOTES's road load, chapter eqs 36-39). w = 1, except with the
+default mode's exact climb uphill: the book charges m·g·Δz over SUMO's displacement,
+which is v_end·Δt (SUMO's position update), and hands the drivetrain F = E/(Δt·v̄)
+(:func:`roadload.physics.drivetrain.wheel_input`), so the grade force it sees is
+m·g·sin θ·v_end/v̄: w = v_end/v̄ (2 in the first step from rest). The drivetrain
+delivers at most
+
+    F ≤ F_max                   torque limit (MMPEVEM: F_max = M_max·i·η/r)
+    F·v̄ ≤ P_max                 power limit  (MMPEVEM: P_max = η·maximumPower, the
+                                 motor's mechanical power M·ω = F·v̄/η; Energy model:
+                                 the vType's ``maximumPower`` at the wheels)
+
+(:mod:`roadload.physics.drivetrain`: M = F·r/(i·η), ω = v̄·i/r). F and F·v̄ (where
+F > 0) grow with a, so the admissible accelerations are an interval (−∞, a_max]; a_max
+is found by bisection, which returns the bracket's lower end: always admissible, within
+(ceiling + v0/Δt)/2^:data:`BISECTIONS` of the exact root. Braking is not limited:
+beyond the recuperation limits the friction brakes take the rest.
+
+Units: SI throughout; speeds [m/s], accelerations [m/s²], forces [N], powers [W],
+masses [kg], times [s].
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Halvings of the bracket [−v0/Δt, ceiling]: 2^−48 of a bracket of 30 m/s² is 1e-13 m/s².
+BISECTIONS = 48
+
+
+def wheel_force_limit_n(max_torque_nm, gear_ratio, gear_efficiency, wheel_radius_m):
+    """Tractive force at the motor's torque limit: F = M_max·i·η/r (the inverse of
+    MMPEVEM's M = F·r/(i·η) when driving; HelpersMMPEVEM.cpp).
+
+    [N·m], [-], [-], [m] -> [N]"""
+    return (np.asarray(max_torque_nm, float) * np.asarray(gear_ratio, float)
+            * np.asarray(gear_efficiency, float) / np.asarray(wheel_radius_m, float))
+
+
+def wheel_power_limit_w(max_power_w, gear_efficiency):
+    """Wheel power F·v̄ at the motor's power limit: η·P_max (MMPEVEM's P = M·ω = F·v̄/η).
+
+    [W], [-] -> [W]"""
+    return np.asarray(max_power_w, float) * np.asarray(gear_efficiency, float)
+
+
+def drivetrain_limits(drivetrain, wheel_radius_m) -> tuple[float, float]:
+    """The wheel force and wheel power limits of an MMPEVEM drivetrain
+    (:class:`roadload.physics.drivetrain.MMPEVEMDrivetrain`) and its wheel radius [m].
+
+    The torque limit is ``maximumTorque`` or the top of the loss map's torque axis,
+    whichever is lower: above the axis the loss is undefined and SUMO's MMPEVEM returns
+    NaN (CharacteristicMap::eval; SUMO's VW_ID3.xml: 310 N·m against an axis that ends
+    at 308.2079 N·m).
+
+    Returns
+    -------
+    (float, float)
+        F_max [N] (:func:`wheel_force_limit_n`) and the power limit F·v̄ [W]
+        (:func:`wheel_power_limit_w`).
+    """
+    d = drivetrain
+    torque = min(float(d.max_torque_nm), float(d.power_loss_map.torque_nm[-1]))
+    return (float(wheel_force_limit_n(torque, d.gear_ratio, d.gear_efficiency, wheel_radius_m)),
+            float(wheel_power_limit_w(d.max_power_w, d.gear_efficiency)))
+
+
+def _demand(a, v0, h, inertial_mass_kg, grade_n, other_n, half_rho_cda, exact_climb):
+    """F(a) and F(a)·v̄(a) of the step (module notes). [N], [W]"""
+    v_mean = v0 + h * a
+    force = inertial_mass_kg * a + other_n + half_rho_cda * v_mean * v_mean
+    if exact_climb:  # uphill: w = v_end/v̄ (= 2 from rest); downhill w = 1 (more demand)
+        up = grade_n > 0.0
+        w = np.where(up, (v0 + 2.0 * h * a) / np.where(up & (v_mean > 0), v_mean, 1.0), 1.0)
+        w = np.where(up & ~(v_mean > 0), 2.0, w)
+        force = force + grade_n * w
+    else:
+        force = force + grade_n
+    return force, force * v_mean
+
+
+def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_mass_kg,
+                     roll_coefficient, half_rho_cda, max_force_n, max_power_w, ceiling_mps2,
+                     g_mps2=9.80665, exact_climb=False):
+    """The highest step acceleration at which the wheels' demand stays within the limits.
+
+    Parameters
+    ----------
+    speed_mps : array_like
+        v0, the speed at the start of the step (the end of the step just done). [m/s]
+    sin_grade, cos_grade : array_like
+        sin θ and cos θ of the road grade under the vehicle, θ positive uphill. [-]
+    dt_s : float
+        Step length Δt. [s]
+    mass_kg : array_like
+        m, for grade and rolling. [kg]
+    inertial_mass_kg : array_like
+        m_i = m + m_rot, for the inertia. [kg]
+    roll_coefficient : array_like
+        c_rr (times the road surface's factor). [-]
+    half_rho_cda : array_like
+        ½·ρ·c_d·A. [kg/m]
+    max_force_n : array_like
+        F_max, the torque limit at the wheels (inf: none; :func:`wheel_force_limit_n`). [N]
+    max_power_w : array_like
+        P_max, the power limit at the wheels (inf: none; :func:`wheel_power_limit_w`). [W]
+    ceiling_mps2 : array_like
+        The highest acceleration of interest (SUMO's ``accel`` of the vType): the
+        result is never above it. [m/s²]
+    g_mps2 : float
+        Gravitational acceleration. [m/s²]
+    exact_climb : bool
+        The book charges the grade as m·g·Δz (the default mode): w = v_end/v̄ uphill
+        (module notes).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        a_max: the ceiling where the demand at the ceiling is within both limits, else
+        the highest admissible a (bisection, the admissible end of the bracket), and
+        −v0/Δt (the vehicle stops; it cannot go backwards) where even that is not
+        admissible. [m/s²]
+    """
+    inputs = np.broadcast_arrays(
+        *(np.asarray(x, float) for x in (speed_mps, sin_grade, cos_grade, mass_kg,
+                                         inertial_mass_kg, roll_coefficient, half_rho_cda,
+                                         max_force_n, max_power_w, ceiling_mps2)))
+    shape = inputs[0].shape
+    v0, sin_g, cos_g, m, m_i, c_rr, k, f_max, p_max, top = (x.ravel() for x in inputs)
+    dt = float(dt_s)
+    h = 0.5 * dt
+    grade = m * g_mps2 * sin_g
+    roll = m * g_mps2 * c_rr * cos_g
+
+    def ok(a, sel):
+        f, p = _demand(a, v0[sel], h, m_i[sel], grade[sel], roll[sel], k[sel], exact_climb)
+        return (f <= f_max[sel]) & (p <= p_max[sel])
+
+    everyone = slice(None)
+    a = top.copy()
+    over = np.flatnonzero(~ok(a, everyone))
+    if over.size:
+        lo = -v0[over] / dt
+        hi = top[over]
+        for _ in range(BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            good = ok(mid, over)
+            lo = np.where(good, mid, lo)
+            hi = np.where(good, hi, mid)
+        a[over] = lo
+    out = a.reshape(shape)
+    return out if shape else float(out)
+
+
+def limited(max_accel_mps2, ceiling_mps2) -> np.ndarray:
+    """Which vehicles the drivetrain limits below SUMO's own ceiling (need a call). [bool]"""
+    return np.asarray(max_accel_mps2) < np.asarray(ceiling_mps2)

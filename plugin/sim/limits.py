@@ -1,0 +1,244 @@
+"""Drivetrain limits in traffic (``--limits enforce``): SUMO may not move a vehicle faster
+than its motor could.
+
+:class:`DrivetrainLimiter` is a listener hook (``RunOptions.hooks``; ``hook(listener,
+time_s)`` at the end of every step). After each step it computes, for every vehicle of
+a vType with limits, the highest acceleration its drivetrain allows in the next step
+(:func:`roadload.physics.limits.max_acceleration`, at the speed SUMO has just given it,
+on the steepest grade it may meet in that step) and, for the vehicles where that is
+below the vType's ``accel`` (the most SUMO's car-following model may ask for), lowers
+the vehicle's ``accel`` to it (:func:`roadload.sim.adapter.set_accels`: ``vehicle.setAccel``,
+which gives the vehicle a type of its own). SUMO's model then still decides everything
+else, with that lower maximum: car following, junctions, lane changes, dawdling. A
+vehicle that is no longer limited gets its vType's ``accel`` back. Where the drivetrain
+cannot even hold the speed (a ≤ 0: too little power for the climb), the speed is set
+for that step (``vehicle.setSpeed`` with the default speed mode, which still obeys the
+safe speed) and released after. docs/vehicles.md, "Drivetrain limits in traffic".
+
+Which vehicles have limits:
+- an MMPEVEM vType: ``maximumTorque`` (or the top of its loss map's torque axis, where
+  that is lower: :func:`roadload.physics.limits.drivetrain_limits`) and
+  ``maximumPower`` through the gear (``gearRatio``, ``gearEfficiency``, ``wheelRadius``);
+- an Energy-model vType whose ``maximumPower`` is set (in SUMO: ``vehicletype.getParameter``):
+  that power at the wheels.
+
+The grade: the lane index's sin θ, the largest of those under the vehicle's front now,
+under its back (SUMO's slope is the chord from the back to the front) and where the
+front can be at the end of the next step (as far as the lane goes), so that the limit
+holds over the step SUMO books; the road load as the energy book's (the run's g and
+air density, the surface's rolling factor). The caps are aimed at
+(1 − :data:`LIMIT_MARGIN`) of the limits, so that the step's energy accounting and
+SUMO's own MMPEVEM (its ρ = 1.204 kg/m³, its slope) see the vehicle within them.
+
+Only the vehicles whose limit can bind are looked at closely: a first pass takes the
+steepest grade of each vehicle's lane; the vehicles for which even that leaves the
+drivetrain above ``accel`` need nothing (no call into SUMO).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+
+from roadload.physics import limits as phys
+from roadload.sim import adapter
+
+log = logging.getLogger(__name__)
+
+#: The caps are aimed this far below the limits (relative). [-]
+LIMIT_MARGIN = 1e-3
+
+#: ``--limits`` values.
+LIMIT_MODES = ("off", "enforce")
+
+
+class DrivetrainLimiter:
+    """Listener hook that keeps SUMO's vehicles within their drivetrain (module notes).
+
+    Parameters
+    ----------
+    conn : roadload.sim.adapter.Connection
+    margin : float
+        Relative margin below the limits (:data:`LIMIT_MARGIN`). [-]
+
+    Attributes
+    ----------
+    limited_steps : int
+        Vehicle-steps in which SUMO's ``accel`` was lowered (or the speed held).
+    held_steps : int
+        ... of which the speed was held (the drivetrain could not keep it).
+    calls : int
+        Calls into SUMO (set and release).
+    vehicles : set
+        Ids of the vehicles limited at least once.
+    """
+
+    def __init__(self, conn, margin: float = LIMIT_MARGIN):
+        self.conn = conn
+        self.margin = float(margin)
+        self.limited_steps = 0
+        self.held_steps = 0
+        self.calls = 0
+        self.vehicles: set = set()
+        self._state: dict = {}  # vehicle id -> "accel" or "speed" (what is set in SUMO)
+        self._n_types = 0
+        self._cols = {k: np.zeros(0) for k in (
+            "f_max", "p_max", "mass", "m_i", "c_rr", "k", "ceiling", "length")}
+        self._has = np.zeros(0, dtype=bool)
+        self._lanes = None  # per lane code (+1 for −1): steepest sin θ, rolling factor
+
+    # ------------------------------------------------------------ set-up
+    def _types(self, lis) -> None:
+        """Columns for the listener's vTypes that appeared since the last step."""
+        types = lis.type_params()
+        if len(types) == self._n_types:
+            return
+        rho = lis.settings.air_density_kgpm3
+        for idx in range(self._n_types, len(types)):
+            p, type_id = types[idx]
+            accel, length, max_power = adapter.vtype_limits(self.conn, type_id)
+            d = p.drivetrain
+            if d is not None:
+                f_max, p_max = phys.drivetrain_limits(d, p.wheel_radius_m)
+            else:
+                f_max, p_max = math.inf, max_power
+            row = {"f_max": f_max * (1.0 - self.margin), "p_max": p_max * (1.0 - self.margin),
+                   "mass": p.mass_kg, "m_i": p.mass_kg + p.rotating_mass_kg,
+                   "c_rr": p.roll_coefficient,
+                   "k": 0.5 * rho * p.drag_coefficient * p.front_area_m2,
+                   "ceiling": accel, "length": length}
+            for k, v in row.items():
+                self._cols[k] = np.append(self._cols[k], v)
+            has = math.isfinite(f_max) or math.isfinite(p_max)
+            self._has = np.append(self._has, has)
+            if has:
+                log.info("vType '%s': drivetrain limits enforced (wheel force %.0f N, wheel "
+                         "power %.0f W, SUMO accel %.2f m/s²)", type_id, f_max, p_max, accel)
+        self._n_types = len(types)
+
+    def _lane_tables(self, lis) -> tuple:
+        """Per lane code (the last entry for −1, an unknown lane): the steepest sin θ of the
+        lane and the surface's rolling factor; for −1 the network's steepest."""
+        if self._lanes is None:
+            lanes = lis.lanes
+            n = len(lanes.lane_ids)
+            sin = np.asarray(getattr(lanes, "sin_grade", np.zeros(0)), float)
+            start = np.asarray(getattr(lanes, "lane_start", np.zeros(n + 1, np.int64)))
+            steep = np.zeros(n)
+            if sin.size and n:
+                has = start[1:] > start[:-1]
+                steep[has] = np.maximum.reduceat(sin, start[:-1][has])
+            steep = np.append(steep, steep.max() if n else 0.0)
+            factor = np.ones(n + 1)
+            roll = lis.rolling_factors()
+            if roll is not None:
+                factor[:n] = roll[np.asarray(lanes.lane_edge_code, np.int64)]
+                factor[n] = roll.max()
+            self._lanes = (steep, factor)
+        return self._lanes
+
+    # ------------------------------------------------------------ the step
+    def __call__(self, lis, time_s: float) -> None:
+        lis.keep_step_state = True  # (the first step's vehicles have just joined)
+        self._types(lis)
+        ids, vtype, speed, code, pos = lis.step_state()
+        if not ids:
+            return
+        has = self._has[vtype] if self._has.size else np.zeros(len(ids), bool)
+        rows = np.flatnonzero(has)
+        want = {}
+        if rows.size:
+            want = self._limits(lis, ids, rows, vtype[rows], speed[rows], code[rows],
+                                None if pos is None else pos[rows])
+        self._apply(lis, ids, want, speed, vtype)
+
+    def _limits(self, lis, ids, rows, vt, v0, code, pos) -> dict:
+        """{row: a_max} for the vehicles the drivetrain limits below SUMO's accel."""
+        c = self._cols
+        steep, factor = self._lane_tables(lis)
+        dt = lis.dt_s
+        g = lis.settings.g_mps2
+        climb = lis.exact_climb
+        ceiling = c["ceiling"][vt]
+        lane = np.where(code >= 0, code, len(steep) - 1)
+        args = (c["mass"][vt], c["m_i"][vt], c["c_rr"][vt] * factor[lane], c["k"][vt],
+                c["f_max"][vt], c["p_max"][vt], ceiling)
+        s = steep[lane]
+        a = phys.max_acceleration(v0, s, np.sqrt(1.0 - s * s), dt, *args, g_mps2=g,
+                                  exact_climb=climb)
+        near = np.flatnonzero(phys.limited(a, ceiling))
+        if not near.size:
+            return {}
+        if pos is not None and getattr(lis.lanes, "has_elevation", True):
+            # the grade under the back, the front and the front at the end of the next step
+            k = code[near]
+            known = k >= 0
+            kk = np.where(known, k, 0)
+            p = pos[near]
+            reach = (v0[near] + ceiling[near] * dt) * dt
+            sins = [lis.lanes.lookup(kk, p + d).sin_grade
+                    for d in (-c["length"][vt[near]], 0.0, reach)]
+            s_near = np.where(known, np.maximum.reduce(sins), steep[-1])
+            sub = tuple(x[near] for x in args)
+            a_near = phys.max_acceleration(v0[near], s_near, np.sqrt(1.0 - s_near * s_near),
+                                           dt, *sub, g_mps2=g, exact_climb=climb)
+            keep = phys.limited(a_near, ceiling[near])
+            near, a = near[keep], a_near[keep]
+        else:
+            a = a[near]
+        return dict(zip(rows[near].tolist(), a.tolist()))
+
+    def _apply(self, lis, ids, want: dict, speed, vtype) -> None:
+        """Tell SUMO: lower ``accel`` (or hold the speed) where ``want`` says, restore
+        the vehicles that were limited and are not any more."""
+        dt = lis.dt_s
+        state = self._state
+        set_ids, set_a, hold_ids, hold_v, free_ids, free_a, unhold = [], [], [], [], [], [], []
+        ceiling = self._cols["ceiling"]
+        for row, a in want.items():
+            vid = ids[row]
+            was = state.get(vid)
+            if a > 0.0:
+                set_ids.append(vid)
+                set_a.append(a)
+                if was == "speed":
+                    unhold.append(vid)
+                state[vid] = "accel"
+            else:
+                hold_ids.append(vid)
+                hold_v.append(max(0.0, float(speed[row]) + a * dt))
+                state[vid] = "speed"
+                self.held_steps += 1
+            self.vehicles.add(vid)
+        self.limited_steps += len(want)
+        if len(state) > len(want):
+            row_of = lis.row_of
+            wanted = {ids[r] for r in want}
+            for vid in [v for v in state if v not in wanted]:
+                row = row_of(vid)
+                if row is None:  # gone (arrived) or teleporting: set again or freed when back
+                    continue
+                was = state.pop(vid)
+                if was == "speed":
+                    unhold.append(vid)
+                free_ids.append(vid)
+                free_a.append(float(ceiling[vtype[row]]))
+        if unhold:
+            adapter.release_speeds(self.conn, unhold)
+        if set_ids:
+            adapter.set_accels(self.conn, set_ids, set_a)
+        if hold_ids:
+            adapter.hold_speeds(self.conn, hold_ids, hold_v)
+        if free_ids:
+            adapter.set_accels(self.conn, free_ids, free_a)
+        self.calls += len(unhold) + len(set_ids) + len(hold_ids) + len(free_ids)
+
+    def summary(self) -> dict:
+        """The report's ``limits`` block."""
+        return {"mode": "enforce", "vehicles_limited": len(self.vehicles),
+                "limited_vehicle_steps": self.limited_steps,
+                "speed_held_vehicle_steps": self.held_steps, "sumo_calls": self.calls,
+                "margin": self.margin}
+

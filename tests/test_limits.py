@@ -1,0 +1,380 @@
+"""Drivetrain limits in traffic (``--limits enforce``): the pure computation
+(roadload.physics.limits) against hand-computed references, and the loop with the real
+SUMO (roadload.sim.limits): one VW ID.3 from rest up a 1 km 12 % climb against the
+limited motor's equation of motion integrated independently (scipy's solve_ivp)."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from roadload.physics import limits
+from roadload.physics.drivetrain import DrivetrainArrays, drivetrain_power
+
+G = 9.80665
+
+
+# ------------------------------------------------------------------ pure computation
+
+def test_torque_limit_without_drag_is_newtons_second_law():
+    # m_i·a = F_max − m·g·sin θ (c_rr = 0, no drag): (3000 − 1000·10·0.1)/1000 = 2.0 m/s²
+    a = limits.max_acceleration(10.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 3000.0,
+                                math.inf, 9.0, g_mps2=10.0)
+    assert a == pytest.approx(2.0, rel=1e-14)
+
+
+def test_torque_limit_with_drag_is_the_root_of_the_quadratic():
+    # v̄ = 10 + a/2 (Δt = 1 s), k = 0.5 kg/m: 1000·a + 1000 + 0.5·(10 + a/2)² = 3000, i.e.
+    # 0.125·a² + 1005·a − 1950 = 0, a = (−1005 + √(1005² + 975))/0.25 = 1.9398304798 m/s²
+    a = limits.max_acceleration(10.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.5, 3000.0,
+                                math.inf, 9.0, g_mps2=10.0)
+    assert a == pytest.approx(1.9398304798146, rel=1e-11)
+
+
+def test_power_limit_is_the_root_of_the_cubic():
+    # no drag: (1000·a + 1000)·(10 + a/2) = 20000 W, i.e. a² + 21·a − 20 = 0,
+    # a = (−21 + √521)/2 = 0.9127122105 m/s²
+    a = limits.max_acceleration(10.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, math.inf,
+                                20000.0, 9.0, g_mps2=10.0)
+    assert a == pytest.approx(0.9127122105133, rel=1e-11)
+
+
+def test_the_exact_climb_charges_the_grade_over_sumo_s_displacement():
+    # w = v_end/v̄ = (10 + a)/(10 + a/2): 1000·a + 1000·(10 + a)/(10 + a/2) = 3000, i.e.
+    # 500·a² + 9500·a − 20000 = 0, a² + 19·a − 40 = 0, a = (−19 + √521)/2 = 1.9127122105
+    a = limits.max_acceleration(10.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 3000.0,
+                                math.inf, 9.0, g_mps2=10.0, exact_climb=True)
+    assert a == pytest.approx(1.9127122105133, rel=1e-11)
+    # from rest w = 2: 1000·a + 2000 = 3000, a = 1 m/s²
+    a = limits.max_acceleration(0.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 3000.0,
+                                math.inf, 9.0, g_mps2=10.0, exact_climb=True)
+    assert a == pytest.approx(1.0, rel=1e-11)
+    # downhill w = 1 (the demand is not lowered)
+    a = limits.max_acceleration(10.0, -0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 3000.0,
+                                math.inf, 9.0, g_mps2=10.0, exact_climb=True)
+    assert a == pytest.approx(4.0, rel=1e-11)
+
+
+def test_the_smaller_limit_and_the_ceiling_win():
+    args = (10.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0)
+    assert limits.max_acceleration(*args, 3000.0, 20000.0, 9.0, g_mps2=10.0) == pytest.approx(
+        0.9127122105133, rel=1e-11)
+    assert limits.max_acceleration(*args, 1500.0, 20000.0, 9.0, g_mps2=10.0) == pytest.approx(
+        0.5, rel=1e-11)  # (1500 − 1000)/1000
+    assert limits.max_acceleration(*args, 3000.0, 20000.0, 0.3, g_mps2=10.0) == 0.3
+    assert limits.max_acceleration(*args, math.inf, math.inf, 2.6, g_mps2=10.0) == 2.6
+
+
+def test_too_little_power_for_the_climb_decelerates_but_never_backwards():
+    # (1000·a + 1000)·(20 + a/2) = 10000: 500·a² + 20500·a + 10000 = 0, i.e.
+    # a² + 41·a + 20 = 0, a = (−41 + √1601)/2 = −0.4937509763 m/s²
+    a = limits.max_acceleration(20.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, math.inf,
+                                10000.0, 9.0, g_mps2=10.0)
+    assert a == pytest.approx(-0.4937509762574, rel=1e-11)
+    # a torque limit below the grade force: (100 − 1000)/1000 = −0.9 m/s², and from
+    # 0.5 m/s the vehicle stops within the step (a = −v0/Δt = −0.5 m/s²)
+    assert limits.max_acceleration(2.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 100.0,
+                                   math.inf, 9.0, g_mps2=10.0) == pytest.approx(-0.9, rel=1e-14)
+    assert limits.max_acceleration(0.5, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 100.0,
+                                   math.inf, 9.0, g_mps2=10.0) == -0.5
+
+
+def test_vectorised_equals_one_vehicle_at_a_time():
+    rng = np.random.default_rng(3)
+    n = 200
+    v0 = rng.uniform(0, 35, n)
+    th = rng.uniform(-0.15, 0.15, n)
+    args = (np.sin(th), np.cos(th), 0.5, rng.uniform(900, 2500, n), None,
+            rng.uniform(0.006, 0.015, n), rng.uniform(0.3, 0.9, n),
+            np.where(rng.random(n) < 0.3, np.inf, rng.uniform(3000, 9000, n)),
+            np.where(rng.random(n) < 0.3, np.inf, rng.uniform(20e3, 150e3, n)),
+            rng.uniform(1.5, 3.0, n))
+    m = args[3]
+    args = args[:4] + (m * 1.05,) + args[5:]
+    a = limits.max_acceleration(v0, *args)
+    one = [limits.max_acceleration(v0[i], *(x if np.ndim(x) == 0 else x[i] for x in args))
+           for i in range(n)]
+    np.testing.assert_array_equal(a, np.array(one, dtype=float))
+    assert (a <= args[-1]).all() and (a >= -v0 / 0.5).all()
+
+
+def _id3():
+    from roadload.io.vtypes import resolve_vehicle
+
+    return resolve_vehicle("mmpevem:VW_ID3")
+
+
+@pytest.mark.parametrize("v0, sin_g", [(0.0, 0.119), (5.0, 0.119), (12.0, 0.06), (25.0, 0.119),
+                                       (30.0, 0.02)])
+def test_the_booked_step_at_the_limit_is_just_within_the_id3_drivetrain(v0, sin_g):
+    """At a_max the step's wheel force at v̄ (the booked step: v_end = v0 + a·Δt) is at the
+    MMPEVEM drivetrain's limit: just below it passes, 1 % more is capped (and SUMO would
+    give NaN)."""
+    p = _id3()
+    d = p.drivetrain
+    dt = 1.0
+    cos_g = math.sqrt(1 - sin_g ** 2)
+    k = 0.5 * 1.2041 * p.drag_coefficient * p.front_area_m2
+    m_i = p.mass_kg + p.rotating_mass_kg
+    f_max, p_max = limits.drivetrain_limits(d, p.wheel_radius_m)
+    a = float(limits.max_acceleration(v0, sin_g, cos_g, dt, p.mass_kg, m_i, p.roll_coefficient,
+                                      k, f_max, p_max, 50.0))
+    arrays = DrivetrainArrays.from_params([p])
+
+    def flagged(scale):
+        v_mean = v0 + 0.5 * a * scale * dt
+        force = (m_i * a * scale + p.mass_kg * G * (sin_g + p.roll_coefficient * cos_g)
+                 + k * v_mean ** 2)
+        out = drivetrain_power(np.array([force]), np.array([v_mean]), arrays)
+        return bool(out.torque_limited[0] or out.power_limited[0]), out
+
+    below, out = flagged(1 - 1e-9)
+    assert not below and out.valid[0]
+    above, out = flagged(1.01)
+    assert above and not out.valid[0]
+
+
+# ------------------------------------------------------------------ with the real SUMO
+
+CLIMB_GRADE = 0.12
+ROAD_M = 1100.0  # along the road: the 1 km of the climb and some more to drive on
+
+
+def _climb(directory: Path, vtype: ET.Element, step_s: float, depart_speed: str = "0") -> Path:
+    """A straight one-lane road rising at 12 % (3-D length 1100 m, lane speed 50 m/s), one
+    vehicle from its start, the given vType; returns the .sumocfg."""
+    from roadload.io.sumo_tools import binary
+
+    th = math.atan(CLIMB_GRADE)
+    (directory / "n.nod.xml").write_text(
+        f'<nodes><node id="a" x="0" y="0" z="0"/><node id="b" x="{ROAD_M * math.cos(th):.6f}" '
+        f'y="0" z="{ROAD_M * math.sin(th):.6f}"/></nodes>')
+    (directory / "n.edg.xml").write_text(
+        '<edges><edge id="climb" from="a" to="b" numLanes="1" speed="50"/></edges>')
+    subprocess.run([str(binary("netconvert")), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o",
+                    "n.net.xml", "--no-turnarounds"], cwd=directory, check=True,
+                   capture_output=True)
+    root = ET.Element("routes")
+    root.append(vtype)
+    ET.SubElement(root, "route", id="r", edges="climb")
+    ET.SubElement(root, "vehicle", id="ev", type=vtype.get("id"), route="r", depart="0",
+                  departSpeed=depart_speed, departPos="0")
+    ET.ElementTree(root).write(directory / "r.rou.xml")
+    cfg = directory / "climb.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="n.net.xml"/><route-files '
+                   f'value="r.rou.xml"/></input><time><begin value="0"/><end value="300"/>'
+                   f'<step-length value="{step_s}"/></time></configuration>')
+    return cfg
+
+
+def _id3_vtype() -> ET.Element:
+    """SUMO's own VW_ID3.xml vType, with a car-following model that asks for more than the
+    motor can give (accel 5 m/s², no dawdling, 50 m/s top speed)."""
+    from roadload.io.sumo_tools import sumo_home
+
+    vt = ET.parse(sumo_home() / "data/emissions/MMPEVEM/VW_ID3.xml").getroot().find("vType")
+    for k, v in dict(id="id3", accel="5", decel="4.5", sigma="0", maxSpeed="50",
+                     speedFactor="1", speedDev="0").items():
+        vt.set(k, v)
+    return vt
+
+
+def _drive(cfg: Path, mode: str, tripinfo: Path | None = None, exact_climb=None):
+    from roadload.sim.runner import RunOptions, run
+
+    extra = ("--tripinfo-output", str(tripinfo)) if tripinfo else ()
+    r = run(RunOptions(config=cfg, limits=mode, trace=("ev",), surfaces=False, progress=False,
+                       sumo_args=extra, exact_climb=exact_climb))
+    tr = r.listener.traces()
+    return r, {k: np.asarray(tr[k]) for k in ("time_s", "speed_mps", "pos_m", "wheel_power_w",
+                                               "accel_mps2")}
+
+
+def _at_1km(tr) -> tuple[float, float]:
+    """Time and speed where SUMO's lane position has advanced 1000 m from the start."""
+    d = tr["pos_m"] - 0.0  # departPos 0: the front starts at 0
+    i = int(np.searchsorted(d, 1000.0))
+    w = (1000.0 - d[i - 1]) / (d[i] - d[i - 1])
+    t0 = tr["time_s"][0] - (tr["time_s"][1] - tr["time_s"][0])  # the insertion step
+    return (tr["time_s"][i - 1] + w * (tr["time_s"][i] - tr["time_s"][i - 1]) - t0,
+            tr["speed_mps"][i - 1] + w * (tr["speed_mps"][i] - tr["speed_mps"][i - 1]))
+
+
+def _reference(mass, m_i, c_rr, k, f_max, p_max, a_ceiling):
+    """The limited motor's equation of motion on the climb, integrated by scipy:
+    m_i·dv/dt = min(F_max, P_max/v, m_i·a_ceiling + R(v)) − R(v), R = m·g·(sin θ + c_rr·cos θ)
+    + k·v², dx/dt = v, from rest; returns (dense solution, time and speed at 1000 m)."""
+    from scipy.integrate import solve_ivp
+
+    th = math.atan(CLIMB_GRADE)
+    grade = mass * G * (math.sin(th) + c_rr * math.cos(th))
+
+    def rhs(t, y):
+        v = y[1]
+        resist = grade + k * v * v
+        drive = min(f_max, p_max / v if v > 0 else math.inf, m_i * a_ceiling + resist)
+        return [v, (drive - resist) / m_i]
+
+    def at_1km(t, y):
+        return y[0] - 1000.0
+    at_1km.terminal = True
+    sol = solve_ivp(rhs, (0.0, 300.0), [0.0, 0.0], events=at_1km, rtol=1e-10, atol=1e-10,
+                    max_step=0.05, dense_output=True)
+    return sol, float(sol.t_events[0][0]), float(sol.y_events[0][0][1])
+
+
+@pytest.fixture(scope="module")
+def id3_climb(tmp_path_factory):
+    d = tmp_path_factory.mktemp("climb")
+    cfg = _climb(d, _id3_vtype(), step_s=0.1)
+    return d, cfg, {m: _drive(cfg, m, d / f"tripinfo-{m}.xml") for m in ("off", "enforce")}
+
+
+def test_id3_up_a_12_percent_climb_follows_the_limited_motor(id3_climb):
+    from roadload.physics.constants import DEFAULT_SETTINGS
+
+    p = _id3()
+    d = p.drivetrain
+    k = 0.5 * DEFAULT_SETTINGS.air_density_kgpm3 * p.drag_coefficient * p.front_area_m2
+    # VW_ID3.xml: maximumTorque 310 N·m, but its loss map ends at 308.2079 N·m (above it
+    # SUMO's MMPEVEM is NaN), i 10, η 0.96, r 0.3588 m -> 308.2079·9.6/0.3588 = 8246.4 N;
+    # the default maximumPower 107 kW (the file's device.battery.maxPower is not read)
+    # -> 0.96·107 kW = 102.72 kW at the wheels
+    f_max = 308.2079 * d.gear_ratio * d.gear_efficiency / p.wheel_radius_m
+    p_max = d.max_power_w * d.gear_efficiency
+    assert (f_max, p_max) == pytest.approx(limits.drivetrain_limits(d, p.wheel_radius_m))
+    assert f_max == pytest.approx(8246.4, abs=0.1) and p_max == pytest.approx(102720.0)
+    sol, t_ref, v_ref = _reference(p.mass_kg, p.mass_kg + p.rotating_mass_kg,
+                                   p.roll_coefficient, k, f_max, p_max, 5.0)
+    _, _, runs = id3_climb
+    r, tr = runs["enforce"]
+    t_1km, v_1km = _at_1km(tr)
+    assert abs(t_1km / t_ref - 1) < 0.01, (t_1km, t_ref)
+    assert abs(v_1km / v_ref - 1) < 0.01, (v_1km, v_ref)
+    # the whole speed profile up to 1 km, and where the torque limit gives way to power
+    t = tr["time_s"] - (tr["time_s"][0] - 0.1)
+    upto = t <= t_ref
+    v_ode = sol.sol(t[upto])[1]
+    assert np.max(np.abs(tr["speed_mps"][upto] - v_ode)) < 0.01 * v_ref
+    corner = p_max / f_max  # 12.38 m/s: below it the torque limits, above it the power
+    torque_phase = (tr["speed_mps"] < corner - 0.5) & upto
+    assert torque_phase.sum() > 20
+    # the road load's energy is the drivetrain's: no deficit, no step SUMO cannot evaluate
+    assert r.info["limits"]["vehicles_limited"] == 1
+    totals = r.listener.vehicle_totals()[1]
+    assert totals["traction_deficit_j"][0] == 0.0 and totals["sumo_nan_steps"][0] == 0
+    # without the option the car-following model's 5 m/s² takes it up faster, beyond
+    # the motor (deficit, SUMO's NaN)
+    free_run, free = runs["off"]
+    assert _at_1km(free)[0] < 0.75 * t_ref
+    totals = free_run.listener.vehicle_totals()[1]
+    assert totals["traction_deficit_j"][0] > 1e6 and totals["sumo_nan_steps"][0] > 10
+
+
+def test_sumo_s_own_mmpevem_has_no_nan_with_the_limits(id3_climb):
+    d, _, _ = id3_climb
+    bat = {m: ET.parse(d / f"tripinfo-{m}.xml").getroot().find("tripinfo/battery")
+           for m in ("off", "enforce")}
+    assert math.isnan(float(bat["off"].get("totalEnergyRegenerated")))  # torque limit passed
+    for key in ("actualBatteryCapacity", "totalEnergyConsumed", "totalEnergyRegenerated"):
+        assert math.isfinite(float(bat["enforce"].get(key))), key
+    assert float(bat["enforce"].get("totalEnergyConsumed")) > 0
+
+
+def _energy_vtype(power_w: float) -> ET.Element:
+    vt = ET.Element("vType", id="ev", vClass="passenger", emissionClass="Energy", mass="1500",
+                    accel="4", decel="4.5", sigma="0", maxSpeed="50", speedFactor="1",
+                    speedDev="0")
+    for k, v in (("frontSurfaceArea", "2.6"), ("airDragCoefficient", "0.35"),
+                 ("rollDragCoefficient", "0.01"), ("rotatingMass", "40"),
+                 ("radialDragCoefficient", "0"), ("constantPowerIntake", "100"),
+                 ("maximumPower", repr(power_w))):
+        ET.SubElement(vt, "param", key=k, value=v)
+    return vt
+
+
+def test_an_energy_vtype_with_maximum_power_climbs_at_that_power(tmp_path):
+    from roadload.physics.constants import DEFAULT_SETTINGS
+
+    power = 40000.0
+    cfg = _climb(tmp_path, _energy_vtype(power), step_s=0.1)
+    r, tr = _drive(cfg, "enforce")
+    k = 0.5 * DEFAULT_SETTINGS.air_density_kgpm3 * 0.35 * 2.6
+    _, t_ref, v_ref = _reference(1500.0, 1540.0, 0.01, k, math.inf, power, 4.0)
+    t_1km, v_1km = _at_1km(tr)
+    assert abs(t_1km / t_ref - 1) < 0.01 and abs(v_1km / v_ref - 1) < 0.01
+    # every step's mean wheel power within the limit (the margin of 0.1 % aside)
+    assert tr["wheel_power_w"].max() <= power
+    assert tr["wheel_power_w"].max() > 0.99 * power
+
+
+def test_too_little_power_for_the_speed_slows_the_vehicle_down(tmp_path):
+    """Departing at 20 m/s up the 12 % climb with 15 kW: the drivetrain cannot hold the
+    speed (a_max < 0), the speed is set step by step, falling towards the speed at which
+    15 kW carry the climb, and the wheel power never exceeds 15 kW. (Without the exact
+    climb, so that the trace's wheel power F_t·v̄ is the power the step is booked with.)"""
+    power = 15000.0
+    cfg = _climb(tmp_path, _energy_vtype(power), step_s=1.0, depart_speed="20")
+    r, tr = _drive(cfg, "enforce", exact_climb=False)
+    assert r.info["limits"]["speed_held_vehicle_steps"] > 5
+    v = tr["speed_mps"]
+    assert v[0] < 20 and (np.diff(v[:10]) < 0).all()
+    assert tr["wheel_power_w"].max() <= power
+    # P = (m·g·(sin θ + c_rr·cos θ) + k·v²)·v at the end: 15 kW carry 1500 kg at ~7.9 m/s
+    th = math.atan(CLIMB_GRADE)
+    k = 0.5 * 1.2041 * 0.35 * 2.6
+    resist = lambda u: (1500 * G * (math.sin(th) + 0.01 * math.cos(th)) + k * u * u) * u  # noqa: E731
+    from scipy.optimize import brentq
+    v_t = brentq(lambda u: resist(u) - power, 1.0, 30.0)
+    assert v[-1] == pytest.approx(v_t, rel=0.01)
+
+
+def test_limits_off_is_the_run_of_before_and_enforce_without_limits_changes_nothing():
+    """hilltown's EVs (an Energy vType without ``maximumPower``) have no limits: with
+    ``--limits enforce`` the hook runs every step and leaves the books equal to the last
+    bit to those of the default (off), in SUMO's own configuration (--sumo-compat)."""
+    from numpy.testing import assert_array_equal
+
+    from roadload.physics.accounting import SUMO_ENERGY_1_28
+    from roadload.sim.runner import RunOptions, run
+    from sumo_builders import HILLTOWN_TEST
+
+    books = {}
+    for mode in ("off", "enforce"):
+        r = run(RunOptions(config=HILLTOWN_TEST, end_s=300.0, settings=SUMO_ENERGY_1_28,
+                           surfaces=False, progress=False, limits=mode))
+        assert r.listener.keep_step_state is (mode == "enforce")
+        books[mode] = (r.listener.vehicle_totals(), r.listener.edges.floats.copy(), r.info)
+    (ma, ta), ea, ia = books["off"]
+    (mb, tb), eb, ib = books["enforce"]
+    assert len(ma) > 20 and ma == mb
+    for k in ta:
+        assert_array_equal(ta[k], tb[k], err_msg=k)
+    assert_array_equal(ea, eb)
+    assert ia["limits"] == {"mode": "off"}
+    assert ib["limits"]["mode"] == "enforce" and ib["limits"]["vehicles_limited"] == 0
+
+
+def test_run_reports_the_mode_and_rejects_an_unknown_one(tmp_path):
+    from roadload.errors import UserError
+    from roadload.sim.runner import RunOptions, run
+    from sumo_builders import cli
+
+    cfg = _climb(tmp_path, _id3_vtype(), step_s=1.0)
+    res = cli("run", cfg, "--out", tmp_path / "out", "--limits", "enforce", "--no-figures")
+    assert res.returncode == 0, res.stderr
+    s = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert s["limits"]["mode"] == "enforce" and s["limits"]["vehicles_limited"] == 1
+    assert s["drivetrain"]["traction_deficit_wh_total"] == 0.0
+    assert "drivetrain limits enforced: 1 vehicles" in res.stdout
+    res = cli("run", cfg, "--out", tmp_path / "out2", "--limits", "maybe")
+    assert res.returncode == 2 and "invalid choice: 'maybe'" in res.stderr
+    assert not (tmp_path / "out2").exists()
+    with pytest.raises(UserError, match="unknown limits mode 'maybe'"):
+        run(RunOptions(config=cfg, limits="maybe"))
