@@ -18,6 +18,7 @@ log = logging.getLogger(__name__)
 
 
 def add_arguments(parser) -> None:
+    from roadload.cli.run import add_limits_argument
     from roadload.compare.engine import DEMAND_LEVELS, STRATEGIES
     from roadload.study.engine import add_engine_arguments
 
@@ -54,6 +55,7 @@ def add_arguments(parser) -> None:
                              "--device.rerouting.adaptation-steps; 0 for the exponential "
                              "average (default: 180, SUMO's)")
     parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo")
+    add_limits_argument(parser)
     parser.add_argument("--out", default="compare-report", help="output directory (default: compare-report)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON on stdout")
 
@@ -68,7 +70,7 @@ def options_from(args):
         jobs=args.jobs, scheduler=args.scheduler, seed=args.seed, od_file=args.od, end_s=args.end,
         max_end_s=args.max_end,
         adaptation_interval_s=args.adaptation_interval, adaptation_weight=args.adaptation_weight,
-        adaptation_steps=args.adaptation_steps, backend=args.backend)
+        adaptation_steps=args.adaptation_steps, backend=args.backend, limits=args.limits)
 
 
 def main(options) -> int:

@@ -99,6 +99,7 @@ class CompareOptions:
     backend: str = "libsumo"
     progress: bool | None = None     # None: only on a terminal
     scheduler: str | None = None     # a Dask scheduler's address (None: a local cluster)
+    limits: str = "off"              # "enforce": drivetrain limits in traffic (roadload.sim.limits)
 
 
 @dataclass(frozen=True)
@@ -120,6 +121,7 @@ class RunTask:
     adaptation_steps: int
     stop_model: object
     backend: str
+    limits: str = "off"
 
 
 @dataclass
@@ -224,7 +226,8 @@ def plan(options: CompareOptions) -> Plan:
                                      str(demand_file(config, demand)) if demand else "", r,
                                      options.seed + r, s, tuple(pairs), end_s, max_end_s,
                                      options.adaptation_interval_s, options.adaptation_weight,
-                                     options.adaptation_steps, stops, options.backend))
+                                     options.adaptation_steps, stops, options.backend,
+                                     limits=options.limits))
     # smoother settings are checked here too, before anything runs
     routing.CostSmoother(np.zeros(1), options.adaptation_interval_s, options.adaptation_weight,
                          options.adaptation_steps)
@@ -258,7 +261,8 @@ def _run_task(task: RunTask) -> dict:
         result = run(RunOptions(config=task.config, end_s=task.end_s, seed=task.seed,
                                 sumo_args=tuple(sumo_args), progress=False,
                                 hooks=(controller,), backend=task.backend,
-                                log_path=Path(tmp) / "sumo.log", max_end_s=task.max_end_s))
+                                log_path=Path(tmp) / "sumo.log", max_end_s=task.max_end_s,
+                                limits=task.limits))
     meta, totals = result.listener.vehicle_totals()
     end = task.end_s if task.end_s is not None else math.inf
     base = {"demand": task.demand, "replication": task.replication, "seed": task.seed,

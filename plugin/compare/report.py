@@ -395,6 +395,7 @@ def write_report(result, out_dir: Path) -> dict:
                        + (f"moving average of {opts.adaptation_steps} samples" if opts.adaptation_steps
                           else f"exponential, weight {opts.adaptation_weight}")),
         "runs that did not complete": result.partial_runs,
+        "drivetrain limits": getattr(opts, "limits", "off"),
     }
     notes = headline_text(headline)
     warnings = completion_warnings(headline)
