@@ -102,6 +102,13 @@ def test_vectorised_equals_one_vehicle_at_a_time():
            for i in range(n)]
     np.testing.assert_array_equal(a, np.array(one, dtype=float))
     assert (a <= args[-1]).all() and (a >= -v0 / 0.5).all()
+    # a_max is admissible; where it is below the ceiling, 1e-9 m/s² more is not
+    for climb in (False, True):
+        a = limits.max_acceleration(v0, *args, exact_climb=climb)
+        assert limits.within_limits(a, v0, *args[:-1], exact_climb=climb).all()
+        bound = limits.limited(a, args[-1]) & (a > -v0 / 0.5)
+        assert bound.sum() > 20
+        assert not limits.within_limits(a + 1e-9, v0, *args[:-1], exact_climb=climb)[bound].any()
 
 
 def _id3():
@@ -378,3 +385,34 @@ def test_run_reports_the_mode_and_rejects_an_unknown_one(tmp_path):
     assert not (tmp_path / "out2").exists()
     with pytest.raises(UserError, match="unknown limits mode 'maybe'"):
         run(RunOptions(config=cfg, limits="maybe"))
+
+
+def test_compare_passes_the_mode_to_its_runs_and_reports_it(tmp_path):
+    """``roadload compare --limits enforce`` on hilltown's network with a fleet of SUMO's
+    ID.3 (the OD file's vType): every run enforces the limits, compare.json says so; the
+    default is off."""
+    from roadload.cli import main as cli
+    from roadload.compare.engine import CompareOptions, plan
+
+    hill = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+    vt = _id3_vtype()
+    vt.set("id", "ev_car")
+    vt.set("accel", "2.6")
+    vt.set("maxSpeed", "29")
+    (tmp_path / "vtypes.rou.xml").write_text(
+        "<routes>\n" + ET.tostring(vt, encoding="unicode") + "\n</routes>\n")
+    (tmp_path / "fleet.od.xml").write_text((hill / "hilltown_test.od.xml").read_text())
+    cfg = tmp_path / "fleet.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{hill / "hilltown.net.xml"}"/>'
+                   f'<route-files value="vtypes.rou.xml"/></input><time><end value="200"/>'
+                   f'<step-length value="1"/></time></configuration>')
+    assert {t.limits for t in plan(CompareOptions(config=str(cfg), replications=1)).tasks} == {"off"}
+    p = plan(CompareOptions(config=str(cfg), replications=1, limits="enforce"))
+    assert {t.limits for t in p.tasks} == {"enforce"}
+    out = tmp_path / "r"
+    assert cli.main(["-q", "compare", str(cfg), "--strategies", "shortest", "--replications",
+                     "1", "--jobs", "1", "--out", str(out), "--limits", "enforce"]) == 0
+    doc = json.loads((out / "compare.json").read_text())
+    assert doc["settings"]["drivetrain limits"] == "enforce"
+    trips = (out / "trips.csv").read_text().splitlines()
+    assert len(trips) == 1 + 8  # hilltown_test's two OD pairs, four departures each

@@ -95,6 +95,21 @@ def _demand(a, v0, h, inertial_mass_kg, grade_n, other_n, half_rho_cda, exact_cl
     return force, force * v_mean
 
 
+def within_limits(accel_mps2, speed_mps, sin_grade, cos_grade, dt_s, mass_kg,
+                  inertial_mass_kg, roll_coefficient, half_rho_cda, max_force_n, max_power_w,
+                  g_mps2=9.80665, exact_climb=False):
+    """Whether a step at ``accel_mps2`` [m/s²] keeps the wheels' demand within both limits
+    (F ≤ F_max and F·v̄ ≤ P_max, module notes); the other parameters as for
+    :func:`max_acceleration`. [bool]"""
+    v0, a, sin_g, cos_g, m, m_i, c_rr, k, f_max, p_max = np.broadcast_arrays(
+        *(np.asarray(x, float) for x in (speed_mps, accel_mps2, sin_grade, cos_grade, mass_kg,
+                                         inertial_mass_kg, roll_coefficient, half_rho_cda,
+                                         max_force_n, max_power_w)))
+    f, p = _demand(a, v0, 0.5 * float(dt_s), m_i, m * g_mps2 * sin_g,
+                   m * g_mps2 * c_rr * cos_g, k, exact_climb)
+    return (f <= f_max) & (p <= p_max)
+
+
 def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_mass_kg,
                      roll_coefficient, half_rho_cda, max_force_n, max_power_w, ceiling_mps2,
                      g_mps2=9.80665, exact_climb=False):

@@ -166,11 +166,11 @@ class DrivetrainLimiter:
         args = (c["mass"][vt], c["m_i"][vt], c["c_rr"][vt] * factor[lane], c["k"][vt],
                 c["f_max"][vt], c["p_max"][vt], ceiling)
         s = steep[lane]
-        a = phys.max_acceleration(v0, s, np.sqrt(1.0 - s * s), dt, *args, g_mps2=g,
-                                  exact_climb=climb)
-        near = np.flatnonzero(phys.limited(a, ceiling))
+        near = np.flatnonzero(~phys.within_limits(ceiling, v0, s, np.sqrt(1.0 - s * s), dt,
+                                                  *args[:-1], g_mps2=g, exact_climb=climb))
         if not near.size:
             return {}
+        sub = tuple(x[near] for x in args)
         if pos is not None and getattr(lis.lanes, "has_elevation", True):
             # the grade under the back, the front and the front at the end of the next step
             k = code[near]
@@ -180,14 +180,13 @@ class DrivetrainLimiter:
             reach = (v0[near] + ceiling[near] * dt) * dt
             sins = [lis.lanes.lookup(kk, p + d).sin_grade
                     for d in (-c["length"][vt[near]], 0.0, reach)]
-            s_near = np.where(known, np.maximum.reduce(sins), steep[-1])
-            sub = tuple(x[near] for x in args)
-            a_near = phys.max_acceleration(v0[near], s_near, np.sqrt(1.0 - s_near * s_near),
-                                           dt, *sub, g_mps2=g, exact_climb=climb)
-            keep = phys.limited(a_near, ceiling[near])
-            near, a = near[keep], a_near[keep]
+            s = np.where(known, np.maximum.reduce(sins), steep[-1])
         else:
-            a = a[near]
+            s = s[near]
+        a = phys.max_acceleration(v0[near], s, np.sqrt(1.0 - s * s), dt, *sub, g_mps2=g,
+                                  exact_climb=climb)
+        keep = phys.limited(a, ceiling[near])
+        near, a = near[keep], a[keep]
         return dict(zip(rows[near].tolist(), a.tolist()))
 
     def _apply(self, lis, ids, want: dict, speed, vtype) -> None:
