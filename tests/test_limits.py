@@ -269,7 +269,7 @@ def test_id3_up_a_12_percent_climb_follows_the_limited_motor(id3_climb):
     upto = t <= t_ref
     v_ode = sol.sol(t[upto])[1]
     assert np.max(np.abs(tr["speed_mps"][upto] - v_ode)) < 0.01 * v_ref
-    corner = p_max / f_max  # 12.38 m/s: below it the torque limits, above it the power
+    corner = p_max / f_max  # 12.46 m/s: below it the torque limits, above it the power
     torque_phase = (tr["speed_mps"] < corner - 0.5) & upto
     assert torque_phase.sum() > 20
     # the road load's energy is the drivetrain's: no deficit, no step SUMO cannot evaluate

@@ -217,7 +217,9 @@ class DrivetrainLimiter:
             wanted = {ids[r] for r in want}
             for vid in [v for v in state if v not in wanted]:
                 row = row_of(vid)
-                if row is None:  # gone (arrived) or teleporting: set again or freed when back
+                if row is None:  # teleporting (set again or freed when back), or gone
+                    if lis.slot_of(vid) is None:
+                        del state[vid]
                     continue
                 was = state.pop(vid)
                 if was == "speed":
