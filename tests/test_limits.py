@@ -26,7 +26,7 @@ def test_torque_limit_without_drag_is_newtons_second_law():
     # m_i·a = F_max − m·g·sin θ (c_rr = 0, no drag): (3000 − 1000·10·0.1)/1000 = 2.0 m/s²
     a = limits.max_acceleration(10.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 3000.0,
                                 math.inf, 9.0, g_mps2=10.0)
-    assert a == pytest.approx(2.0, rel=1e-14)
+    assert a == pytest.approx(2.0, rel=1e-11) and a <= 2.0  # (admissible: just below)
 
 
 def test_torque_limit_with_drag_is_the_root_of_the_quadratic():
@@ -80,7 +80,7 @@ def test_too_little_power_for_the_climb_decelerates_but_never_backwards():
     # a torque limit below the grade force: (100 − 1000)/1000 = −0.9 m/s², and from
     # 0.5 m/s the vehicle stops within the step (a = −v0/Δt = −0.5 m/s²)
     assert limits.max_acceleration(2.0, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 100.0,
-                                   math.inf, 9.0, g_mps2=10.0) == pytest.approx(-0.9, rel=1e-14)
+                                   math.inf, 9.0, g_mps2=10.0) == pytest.approx(-0.9, rel=1e-11)
     assert limits.max_acceleration(0.5, 0.1, 1.0, 1.0, 1000.0, 1000.0, 0.0, 0.0, 100.0,
                                    math.inf, 9.0, g_mps2=10.0) == -0.5
 

@@ -27,10 +27,19 @@ delivers at most
                                  the vType's ``maximumPower`` at the wheels)
 
 (:mod:`roadload.physics.drivetrain`: M = F·r/(i·η), ω = v̄·i/r). F and F·v̄ (where
-F > 0) grow with a, so the admissible accelerations are an interval (−∞, a_max]; a_max
-is found by bisection, which returns the bracket's lower end: always admissible, within
-(ceiling + v0/Δt)/2^:data:`BISECTIONS` of the exact root. Braking is not limited:
-beyond the recuperation limits the friction brakes take the rest.
+F > 0) grow with a, so the admissible accelerations are an interval (−∞, a_max]. In
+u = v̄ (a = (u − v0)/h, h = Δt/2, α = m_i/h, R the rolling force, G = m·g·sin θ) both
+limits are cubics, F·u − F_max·u = 0 and F·u − P_max = 0 with
+
+    F·u = k·u³ + α·u² + (R − α·v0 + 2G)·u − G·v0     (exact climb uphill; else
+                                                     (R − α·v0 + G)·u)
+
+(k = ½ρc_dA). The cubic term is small: the root of the quadratic without it lies just
+above the cubic's root, from where Newton's method on the (convex, increasing) cubic
+converges monotonically (:data:`NEWTON_ITERATIONS`); a last step of 1e-12 m/s² and a
+check of the limits (:func:`within_limits`, with a bisection for any vehicle that
+fails it) make a_max admissible. Braking is not limited: beyond the recuperation
+limits the friction brakes take the rest.
 
 Units: SI throughout; speeds [m/s], accelerations [m/s²], forces [N], powers [W],
 masses [kg], times [s].
@@ -40,7 +49,11 @@ from __future__ import annotations
 
 import numpy as np
 
-#: Halvings of the bracket [−v0/Δt, ceiling]: 2^−48 of a bracket of 30 m/s² is 1e-13 m/s².
+#: Newton iterations on the cubic, from the quadratic's root (each one squares the
+#: relative error, which starts at about k·u/α ≲ 1e-3).
+NEWTON_ITERATIONS = 3
+#: Halvings of the bracket [−v0/Δt, a] for a vehicle whose Newton result fails the check
+#: (2^−48 of 30 m/s² is 1e-13 m/s²).
 BISECTIONS = 48
 
 
@@ -148,7 +161,7 @@ def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_ma
     -------
     numpy.ndarray or float
         a_max: the ceiling where the demand at the ceiling is within both limits, else
-        the highest admissible a (bisection, the admissible end of the bracket), and
+        the highest admissible a (module notes: to about 1e-12 m/s² below the root), and
         −v0/Δt (the vehicle stops; it cannot go backwards) where even that is not
         admissible. [m/s²]
     """
@@ -162,25 +175,42 @@ def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_ma
     h = 0.5 * dt
     grade = m * g_mps2 * sin_g
     roll = m * g_mps2 * c_rr * cos_g
-
-    def ok(a, sel):
-        f, p = _demand(a, v0[sel], h, m_i[sel], grade[sel], roll[sel], k[sel], exact_climb)
-        return (f <= f_max[sel]) & (p <= p_max[sel])
-
-    everyone = slice(None)
+    alpha = m_i / h
+    if exact_climb:
+        up = grade > 0.0
+        g_lin = np.where(up, 2.0 * grade, grade)
+        g_const = np.where(up, -grade * v0, 0.0)
+    else:
+        g_lin, g_const = grade, np.zeros_like(grade)
+    b0 = roll - alpha * v0 + g_lin
     a = top.copy()
-    over = np.flatnonzero(~ok(a, everyone))
-    if over.size:
-        lo = -v0[over] / dt
-        hi = top[over]
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        for b, c, cap in ((b0 - f_max, g_const, f_max), (b0, g_const - p_max, p_max)):
+            u = (-b + np.sqrt(np.maximum(b * b - 4.0 * alpha * c, 0.0))) / (2.0 * alpha)
+            for _ in range(NEWTON_ITERATIONS):
+                u = u - ((k * u + alpha) * u * u + b * u + c) / ((3.0 * k * u + 2.0 * alpha) * u + b)
+            a = np.where(np.isfinite(cap) & np.isfinite(u), np.minimum(a, (u - v0) / h), a)
+    a = np.where(a < top, np.maximum(a - 1e-12 * (1.0 + np.abs(a)), -v0 / dt), top)
+    bad = np.flatnonzero(~_ok(a, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb)
+                         & (a > -v0 / dt))
+    if bad.size:  # (rare) the Newton result is not admissible: bisect below it
+        sub = (v0[bad], h, m_i[bad], grade[bad], roll[bad], k[bad], f_max[bad], p_max[bad],
+               exact_climb)
+        lo, hi = -v0[bad] / dt, a[bad]
         for _ in range(BISECTIONS):
             mid = 0.5 * (lo + hi)
-            good = ok(mid, over)
+            good = _ok(mid, *sub)
             lo = np.where(good, mid, lo)
             hi = np.where(good, hi, mid)
-        a[over] = lo
+        a[bad] = lo
     out = a.reshape(shape)
     return out if shape else float(out)
+
+
+def _ok(a, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb):
+    """Both limits hold at a (:func:`_demand`). [bool]"""
+    f, p = _demand(a, v0, h, m_i, grade, roll, k, exact_climb)
+    return (f <= f_max) & (p <= p_max)
 
 
 def limited(max_accel_mps2, ceiling_mps2) -> np.ndarray:

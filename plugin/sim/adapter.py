@@ -696,6 +696,17 @@ def vtype_limits(conn: Connection, type_id: str) -> tuple[float, float, float]:
     return float(t.getAccel(type_id)), float(t.getLength(type_id)), power
 
 
+def lane_successors(conn: Connection, lane_id: str) -> list:
+    """The lanes a vehicle can be on next after the end of ``lane_id``: each link's
+    internal (via) lane and the lane it leads to (``lane.getLinks``)."""
+    out = []
+    for link in conn.api.lane.getLinks(lane_id):
+        out.append(link[0])
+        if len(link) > 4 and link[4]:
+            out.append(link[4])
+    return out
+
+
 def set_accels(conn: Connection, ids, accels_mps2) -> None:
     """``vehicle.setAccel`` for each vehicle: its maximum acceleration [m/s²] from the
     next step on (SUMO gives the vehicle a vType of its own, ``type@vehicle``; its

@@ -82,7 +82,7 @@ class DrivetrainLimiter:
         self.held_steps = 0
         self.calls = 0
         self.vehicles: set = set()
-        self._state: dict = {}  # vehicle id -> "accel" or "speed" (what is set in SUMO)
+        self._state: dict = {}  # vehicle id -> the accel set in SUMO [m/s²], or "speed"
         self._n_types = 0
         self._cols = {k: np.zeros(0) for k in (
             "f_max", "p_max", "mass", "m_i", "c_rr", "k", "ceiling", "length")}
@@ -137,7 +137,31 @@ class DrivetrainLimiter:
                 factor[:n] = roll[np.asarray(lanes.lane_edge_code, np.int64)]
                 factor[n] = roll.max()
             self._lanes = (steep, factor)
+            self._next = np.full(n + 1, np.nan)  # steepest after the lane's end (lazy)
+            self._next[n] = steep[n]
+            self._length = np.append(np.asarray(lanes.lane_length_m, float), np.inf)
         return self._lanes
+
+    def _after_end(self, lis, codes) -> np.ndarray:
+        """The steepest sin θ a vehicle can meet past the end of each lane of ``codes``
+        (its links' internal lanes, the lanes they lead to, and the internal lanes that
+        follow those), asked of SUMO once per lane."""
+        nxt = self._next
+        todo = np.unique(codes[np.isnan(nxt[codes])])
+        if todo.size:
+            lanes = lis.lanes
+            steep = self._lanes[0]
+            code_of, succ = lanes.code_of, getattr(lanes, "successor_code", None)
+            for c in todo.tolist():
+                found = [code_of.get(x, -1) for x in adapter.lane_successors(
+                    self.conn, lanes.lane_ids[c])]
+                seen = [x for x in found if x >= 0]
+                chain = list(seen)
+                for _ in range(3):  # a junction's internal lanes may come in pieces
+                    chain = [int(succ[x]) for x in chain if succ is not None and succ[x] >= 0]
+                    seen += chain
+                nxt[c] = max((steep[x] for x in seen), default=0.0)
+        return nxt[codes]
 
     # ------------------------------------------------------------ the step
     def __call__(self, lis, time_s: float) -> None:
@@ -166,6 +190,12 @@ class DrivetrainLimiter:
         args = (c["mass"][vt], c["m_i"][vt], c["c_rr"][vt] * factor[lane], c["k"][vt],
                 c["f_max"][vt], c["p_max"][vt], ceiling)
         s = steep[lane]
+        reach = (v0 + ceiling * dt) * dt  # the farthest the front can go in the step
+        if pos is not None:
+            past = np.flatnonzero(pos + reach > self._length[lane])
+            if past.size:
+                s = s.copy()
+                s[past] = np.maximum(s[past], self._after_end(lis, lane[past]))
         near = np.flatnonzero(~phys.within_limits(ceiling, v0, s, np.sqrt(1.0 - s * s), dt,
                                                   *args[:-1], g_mps2=g, exact_climb=climb))
         if not near.size:
@@ -177,10 +207,12 @@ class DrivetrainLimiter:
             known = k >= 0
             kk = np.where(known, k, 0)
             p = pos[near]
-            reach = (v0[near] + ceiling[near] * dt) * dt
-            sins = [lis.lanes.lookup(kk, p + d).sin_grade
-                    for d in (-c["length"][vt[near]], 0.0, reach)]
-            s = np.where(known, np.maximum.reduce(sins), steep[-1])
+            m = near.size
+            sins = lis.lanes.lookup(np.tile(kk, 3), np.concatenate(
+                (p - c["length"][vt[near]], p, p + reach[near]))).sin_grade.reshape(3, m)
+            s_near = np.where(known, sins.max(axis=0), steep[-1])
+            beyond = p + reach[near] > self._length[lane[near]]
+            s = np.where(beyond, np.maximum(s_near, s[near]), s_near)
         else:
             s = s[near]
         a = phys.max_acceleration(v0[near], s, np.sqrt(1.0 - s * s), dt, *sub, g_mps2=g,
@@ -200,11 +232,13 @@ class DrivetrainLimiter:
             vid = ids[row]
             was = state.get(vid)
             if a > 0.0:
+                if isinstance(was, float) and 0.0 <= a - was <= 1e-4 * was:
+                    continue  # what SUMO has is at most 0.01 % below: no call
                 set_ids.append(vid)
                 set_a.append(a)
                 if was == "speed":
                     unhold.append(vid)
-                state[vid] = "accel"
+                state[vid] = a
             else:
                 hold_ids.append(vid)
                 hold_v.append(max(0.0, float(speed[row]) + a * dt))
