@@ -2,7 +2,7 @@
 
 Usage::
 
-    python bench/bench_limits.py effect CFG.sumocfg --out DIR [--end S]
+    python bench/bench_limits.py effect CFG.sumocfg --out DIR [--end S] [--sumo-compat]
     python bench/bench_limits.py cost CFG.sumocfg [--end S] [--rounds 3]
 
 ``effect`` runs the configuration twice in this process (``roadload.sim.runner.run``),
@@ -11,10 +11,11 @@ vehicle (``--device.battery.probability 1``) and its ``--tripinfo-output`` (unfi
 trips too), writes both reports under DIR (``off/``, ``enforce/``) and prints, for each:
 
 - the MMPEVEM traction deficit (kWh) and the vehicles at a motoring limit;
-- the steps at which SUMO's MMPEVEM returns NaN as this project predicts them
-  (``sumo_nan_steps``; tests/test_mmpevem_sim.py holds them equal to SUMO's, vehicle
-  for vehicle), and SUMO's own count: the vehicles whose battery device reports NaN
-  in the tripinfo (``actualBatteryCapacity`` or ``totalEnergyRegenerated``);
+- the steps at which SUMO's MMPEVEM would return NaN for this project's road load
+  (``sumo_nan_steps``; with ``--sumo-compat`` the road load and slope are SUMO's, and
+  tests/test_mmpevem_sim.py holds these steps equal to SUMO's own, vehicle for
+  vehicle), and SUMO's own count: the vehicles whose battery device reports NaN in the
+  tripinfo (``actualBatteryCapacity`` or ``totalEnergyRegenerated``);
 - travel time and battery energy of the trips that arrived in both runs (paired by
   vehicle id): totals, median of the per-trip differences, and their ratio.
 
@@ -66,7 +67,12 @@ def effect(args) -> None:
     res = {}
     for mode in ("off", "enforce"):
         trip = out / f"tripinfo-{mode}.xml"
-        opts = RunOptions(config=args.config, end_s=args.end, limits=mode,
+        compat = {}
+        if args.sumo_compat:  # SUMO's own road load and slope: sumo_nan_steps are SUMO's
+            from roadload.physics.accounting import SUMO_ENERGY_1_28
+
+            compat = dict(settings=SUMO_ENERGY_1_28, surfaces=False, grade_source="sumo")
+        opts = RunOptions(config=args.config, end_s=args.end, limits=mode, **compat,
                           sumo_args=("--device.battery.probability", "1",
                                      "--tripinfo-output", str(trip),
                                      "--tripinfo-output.write-unfinished", "true"))
@@ -151,6 +157,9 @@ def main() -> None:
     ap.add_argument("--end", type=float, default=None)
     ap.add_argument("--out", default="bench-limits")
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--sumo-compat", action="store_true",
+                    help="effect: --sumo-compat --grade-source sumo (then the predicted NaN "
+                         "steps are SUMO's own, tests/test_mmpevem_sim.py)")
     args = ap.parse_args()
     print(f"uptime: {os.popen('uptime').read().strip()}")
     (effect if args.what == "effect" else cost)(args)
