@@ -189,13 +189,13 @@ class DrivetrainLimiter:
         lane = np.where(code >= 0, code, len(steep) - 1)
         args = (c["mass"][vt], c["m_i"][vt], c["c_rr"][vt] * factor[lane], c["k"][vt],
                 c["f_max"][vt], c["p_max"][vt], ceiling)
-        s = steep[lane]
         reach = (v0 + ceiling * dt) * dt  # the farthest the front can go in the step
+        after = np.full(lane.size, -1.0)  # the steepest past the lane's end (−1: not reached)
         if pos is not None:
             past = np.flatnonzero(pos + reach > self._length[lane])
             if past.size:
-                s = s.copy()
-                s[past] = np.maximum(s[past], self._after_end(lis, lane[past]))
+                after[past] = self._after_end(lis, lane[past])
+        s = np.maximum(steep[lane], after)
         near = np.flatnonzero(~phys.within_limits(ceiling, v0, s, np.sqrt(1.0 - s * s), dt,
                                                   *args[:-1], g_mps2=g, exact_climb=climb))
         if not near.size:
@@ -210,9 +210,7 @@ class DrivetrainLimiter:
             m = near.size
             sins = lis.lanes.lookup(np.tile(kk, 3), np.concatenate(
                 (p - c["length"][vt[near]], p, p + reach[near]))).sin_grade.reshape(3, m)
-            s_near = np.where(known, sins.max(axis=0), steep[-1])
-            beyond = p + reach[near] > self._length[lane[near]]
-            s = np.where(beyond, np.maximum(s_near, s[near]), s_near)
+            s = np.maximum(np.where(known, sins.max(axis=0), steep[-1]), after[near])
         else:
             s = s[near]
         a = phys.max_acceleration(v0[near], s, np.sqrt(1.0 - s * s), dt, *sub, g_mps2=g,
