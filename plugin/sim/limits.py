@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import logging
 import math
+import time
 
 import numpy as np
 
@@ -73,6 +74,8 @@ class DrivetrainLimiter:
         Calls into SUMO (set and release).
     vehicles : set
         Ids of the vehicles limited at least once.
+    time_s : float
+        Wall time spent in the hook (its own cost, SUMO's calls included). [s]
     """
 
     def __init__(self, conn, margin: float = LIMIT_MARGIN):
@@ -81,6 +84,7 @@ class DrivetrainLimiter:
         self.limited_steps = 0
         self.held_steps = 0
         self.calls = 0
+        self.time_s = 0.0
         self.vehicles: set = set()
         self._state: dict = {}  # vehicle id -> the accel set in SUMO [m/s²], or "speed"
         self._n_types = 0
@@ -165,6 +169,13 @@ class DrivetrainLimiter:
 
     # ------------------------------------------------------------ the step
     def __call__(self, lis, time_s: float) -> None:
+        t0 = time.perf_counter()
+        try:
+            self._step(lis)
+        finally:
+            self.time_s += time.perf_counter() - t0
+
+    def _step(self, lis) -> None:
         lis.keep_step_state = True  # (the first step's vehicles have just joined)
         self._types(lis)
         ids, vtype, speed, code, pos = lis.step_state()
@@ -273,5 +284,5 @@ class DrivetrainLimiter:
         return {"mode": "enforce", "vehicles_limited": len(self.vehicles),
                 "limited_vehicle_steps": self.limited_steps,
                 "speed_held_vehicle_steps": self.held_steps, "sumo_calls": self.calls,
-                "margin": self.margin}
+                "margin": self.margin, "hook_time_s": round(self.time_s, 3)}
 
