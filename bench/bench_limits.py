@@ -3,7 +3,7 @@
 Usage::
 
     python bench/bench_limits.py effect CFG.sumocfg --out DIR [--end S] [--sumo-compat]
-    python bench/bench_limits.py cost CFG.sumocfg [--end S] [--rounds 3]
+    python bench/bench_limits.py cost CFG.sumocfg [--end S] [--rounds 3] [--sumo-compat]
 
 ``effect`` runs the configuration twice in this process (``roadload.sim.runner.run``),
 ``--limits off`` and ``--limits enforce``, with SUMO's own battery device on every
@@ -129,6 +129,8 @@ def cost(args) -> None:
         def cmd(mode, k):
             c = [exe, "-q", "run", args.config, "--out", f"{tmp}/{mode}{k}", "--limits", mode,
                  "--no-figures"]
+            if args.sumo_compat:  # the same traffic with and without (the limits bind less)
+                c += ["--sumo-compat", "--grade-source", "sumo"]
             return c + (["--end", str(args.end)] if args.end else [])
 
         for mode in ("off", "enforce"):  # untimed: caches, the lane index, the page cache
@@ -158,7 +160,7 @@ def main() -> None:
     ap.add_argument("--out", default="bench-limits")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--sumo-compat", action="store_true",
-                    help="effect: --sumo-compat --grade-source sumo (then the predicted NaN "
+                    help="--sumo-compat --grade-source sumo (effect: then the predicted NaN "
                          "steps are SUMO's own, tests/test_mmpevem_sim.py)")
     args = ap.parse_args()
     print(f"uptime: {os.popen('uptime').read().strip()}")
