@@ -99,10 +99,9 @@ def _demand(a, v0, h, inertial_mass_kg, grade_n, other_n, half_rho_cda, exact_cl
     v_mean = v0 + h * a
     force = inertial_mass_kg * a + other_n + half_rho_cda * v_mean * v_mean
     if exact_climb:  # uphill: w = v_end/v̄ (= 2 from rest); downhill w = 1 (more demand)
-        up = grade_n > 0.0
-        w = np.where(up, (v0 + 2.0 * h * a) / np.where(up & (v_mean > 0), v_mean, 1.0), 1.0)
-        w = np.where(up & ~(v_mean > 0), 2.0, w)
-        force = force + grade_n * w
+        moving = v_mean > 0.0
+        w = np.where(moving, (v0 + 2.0 * h * a) / np.where(moving, v_mean, 1.0), 2.0)
+        force = force + np.where(grade_n > 0.0, grade_n * w, grade_n)
     else:
         force = force + grade_n
     return force, force * v_mean
@@ -114,13 +113,11 @@ def within_limits(accel_mps2, speed_mps, sin_grade, cos_grade, dt_s, mass_kg,
     """Whether a step at ``accel_mps2`` [m/s²] keeps the wheels' demand within both limits
     (F ≤ F_max and F·v̄ ≤ P_max, module notes); the other parameters as for
     :func:`max_acceleration`. [bool]"""
-    v0, a, sin_g, cos_g, m, m_i, c_rr, k, f_max, p_max = np.broadcast_arrays(
-        *(np.asarray(x, float) for x in (speed_mps, accel_mps2, sin_grade, cos_grade, mass_kg,
-                                         inertial_mass_kg, roll_coefficient, half_rho_cda,
-                                         max_force_n, max_power_w)))
-    f, p = _demand(a, v0, 0.5 * float(dt_s), m_i, m * g_mps2 * sin_g,
-                   m * g_mps2 * c_rr * cos_g, k, exact_climb)
-    return (f <= f_max) & (p <= p_max)
+    m = np.asarray(mass_kg, float) * g_mps2
+    f, p = _demand(np.asarray(accel_mps2, float), np.asarray(speed_mps, float),
+                   0.5 * float(dt_s), inertial_mass_kg, m * sin_grade,
+                   m * roll_coefficient * cos_grade, half_rho_cda, exact_climb)
+    return (f <= max_force_n) & (p <= max_power_w)
 
 
 def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_mass_kg,

@@ -96,9 +96,9 @@ class DrivetrainLimiter:
     # ------------------------------------------------------------ set-up
     def _types(self, lis) -> None:
         """Columns for the listener's vTypes that appeared since the last step."""
-        types = lis.type_params()
-        if len(types) == self._n_types:
+        if lis.type_count() == self._n_types:
             return
+        types = lis.type_params()
         rho = lis.settings.air_density_kgpm3
         for idx in range(self._n_types, len(types)):
             p, type_id = types[idx]
@@ -151,8 +151,10 @@ class DrivetrainLimiter:
         (its links' internal lanes, the lanes they lead to, and the internal lanes that
         follow those), asked of SUMO once per lane."""
         nxt = self._next
-        todo = np.unique(codes[np.isnan(nxt[codes])])
-        if todo.size:
+        out = nxt[codes]
+        new = np.isnan(out)
+        if new.any():
+            todo = np.unique(codes[new])
             lanes = lis.lanes
             steep = self._lanes[0]
             code_of, succ = lanes.code_of, getattr(lanes, "successor_code", None)
@@ -165,7 +167,8 @@ class DrivetrainLimiter:
                     chain = [int(succ[x]) for x in chain if succ is not None and succ[x] >= 0]
                     seen += chain
                 nxt[c] = max((steep[x] for x in seen), default=0.0)
-        return nxt[codes]
+            out = nxt[codes]
+        return out
 
     # ------------------------------------------------------------ the step
     def __call__(self, lis, time_s: float) -> None:
@@ -258,7 +261,7 @@ class DrivetrainLimiter:
         if len(state) > len(want):
             row_of = lis.row_of
             wanted = {ids[r] for r in want}
-            for vid in [v for v in state if v not in wanted]:
+            for vid in [v for v in state if v not in wanted] if wanted else list(state):
                 row = row_of(vid)
                 if row is None:  # teleporting (set again or freed when back), or gone
                     if lis.slot_of(vid) is None:

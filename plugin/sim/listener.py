@@ -596,6 +596,10 @@ class RoadLoadListener(EnergyBook):
         """The row of a vehicle in :meth:`step_state` (None: not computed now)."""
         return self._cs.pos.get(vehicle_id)
 
+    def type_count(self) -> int:
+        """How many vType indices :meth:`step_state` may hold (a new vType adds one)."""
+        return len(self._type_list)
+
     def type_params(self) -> list:
         """(VehicleParams, vType id) of every vType index of :meth:`step_state`."""
         ids = {i: t for t, i in self._types.items() if i is not None}
