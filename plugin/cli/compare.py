@@ -18,7 +18,7 @@ log = logging.getLogger(__name__)
 
 
 def add_arguments(parser) -> None:
-    from roadload.cli.run import add_limits_argument
+    from roadload.sim.limits import add_limits_argument
     from roadload.compare.engine import DEMAND_LEVELS, STRATEGIES
     from roadload.study.engine import add_engine_arguments
 

@@ -40,15 +40,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-figures", action="store_true", help="draw no figures")
     parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo",
                         help="SUMO in this process (libsumo) or a sumo process (traci)")
+    from roadload.sim.limits import add_limits_argument
+
     add_limits_argument(parser)
-
-
-def add_limits_argument(parser) -> None:
-    """``--limits`` (``run`` and ``compare``)."""
-    parser.add_argument("--limits", choices=("off", "enforce"), default="off",
-                        help="enforce: SUMO may not accelerate a vehicle beyond what its "
-                             "drivetrain allows (MMPEVEM torque/power limits, an Energy "
-                             "vType's maximumPower); default off (docs/vehicles.md)")
 
 
 def add_model_arguments(parser) -> None:

@@ -55,6 +55,14 @@ LIMIT_MARGIN = 1e-3
 LIMIT_MODES = ("off", "enforce")
 
 
+def add_limits_argument(parser) -> None:
+    """``--limits`` (``roadload run`` and ``roadload compare``)."""
+    parser.add_argument("--limits", choices=LIMIT_MODES, default="off",
+                        help="enforce: SUMO may not accelerate a vehicle beyond what its "
+                             "drivetrain allows (MMPEVEM torque/power limits, an Energy "
+                             "vType's maximumPower); default off (docs/vehicles.md)")
+
+
 class DrivetrainLimiter:
     """Listener hook that keeps SUMO's vehicles within their drivetrain (module notes).
 
