@@ -24,15 +24,20 @@ Which vehicles have limits:
 
 The grade: the lane index's sin θ, the largest of those under the vehicle's front now,
 under its back (SUMO's slope is the chord from the back to the front) and where the
-front can be at the end of the next step (as far as the lane goes), so that the limit
-holds over the step SUMO books; the road load as the energy book's (the run's g and
+front can be at the end of the next step, and where that is past the lane's end the
+steepest of the lanes its links lead to (:func:`roadload.sim.adapter.lane_successors`,
+asked once per lane), so that the limit holds over the step SUMO books; with the
+default mode's exact climb the grade force the book hands the drivetrain
+(``exact_climb`` of :func:`~roadload.physics.limits.max_acceleration`); the road load
+as the energy book's (the run's g and
 air density, the surface's rolling factor). The caps are aimed at
 (1 − :data:`LIMIT_MARGIN`) of the limits, so that the step's energy accounting and
 SUMO's own MMPEVEM (its ρ = 1.204 kg/m³, its slope) see the vehicle within them.
 
 Only the vehicles whose limit can bind are looked at closely: a first pass takes the
 steepest grade of each vehicle's lane; the vehicles for which even that leaves the
-drivetrain above ``accel`` need nothing (no call into SUMO).
+drivetrain above ``accel`` need nothing (no call into SUMO). Nor does a vehicle whose
+``accel`` in SUMO is at most 0.01 % below its new limit (one waiting on a hill).
 """
 
 from __future__ import annotations
