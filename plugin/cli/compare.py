@@ -24,6 +24,7 @@ SUMO_OPTIONS = True
 
 
 def add_arguments(parser) -> None:
+    from roadload.sim.limits import add_limits_argument
     from roadload.compare.engine import DEMAND_LEVELS, STRATEGIES
     from roadload.study.engine import add_engine_arguments
 
@@ -68,6 +69,7 @@ def add_arguments(parser) -> None:
                         help="re-plan every routed vehicle's remaining route every S seconds, as "
                              "SUMO's --device.rerouting.period (default: 0, at departure only)")
     parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo")
+    add_limits_argument(parser)
     parser.add_argument("--out", default="compare-report", help="output directory (default: compare-report)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON on stdout")
 
@@ -85,7 +87,8 @@ def options_from(args):
         adaptation_steps=args.adaptation_steps, backend=args.backend,
         sumo_args=tuple(getattr(args, "sumo_args", ())),
         penetrations=None if args.penetration is None else _numbers(args.penetration, "--penetration"),
-        reroute_periods_s=_numbers(args.reroute_period, "--reroute-period"))
+        reroute_periods_s=_numbers(args.reroute_period, "--reroute-period"),
+        limits=args.limits)
 
 
 def _numbers(text: str, flag: str) -> tuple:

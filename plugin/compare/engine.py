@@ -111,6 +111,7 @@ class CompareOptions:
     sumo_args: tuple = ()            # SUMO's own options, for every run (checked by plan)
     penetrations: tuple | None = None  # shares of the configuration's EV trips routed
     reroute_periods_s: tuple = (0.0,)  # re-plan every S s (0: at departure only)
+    limits: str = "off"              # "enforce": drivetrain limits in traffic (roadload.sim.limits)
 
 
 @dataclass(frozen=True)
@@ -139,6 +140,7 @@ class RunTask:
     reroute_period_s: float = 0.0    # re-plan every S s (0: at departure only)
     route_vtypes: tuple = ()         # the configuration's electric vTypes (penetration)
     shared: bool = False             # p = 0 without a fleet: one run serves every strategy
+    limits: str = "off"
 
 
 @dataclass
@@ -263,7 +265,7 @@ def plan(options: CompareOptions) -> Plan:
              for level in levels for share in (options.penetrations if network else (None,))
              for period in periods]
     shared_done = set()
-    limits = {}
+    thresholds = {}
     for label, level, share, period in cases:
         for r in range(options.replications):
             seed = options.seed + r
@@ -273,8 +275,8 @@ def plan(options: CompareOptions) -> Plan:
                 if (level, r) in shared_done:
                     continue
                 shared_done.add((level, r))
-            if network and (level, r, share) not in limits:
-                limits[(level, r, share)] = threshold(seed, routable[level][0], share)
+            if network and (level, r, share) not in thresholds:
+                thresholds[(level, r, share)] = threshold(seed, routable[level][0], share)
             for s in options.strategies[:1] if shared else options.strategies:
                 tasks.append(RunTask(len(tasks), str(config), label,
                                      str(demand_file(config, level)) if level else "", r,
@@ -283,9 +285,10 @@ def plan(options: CompareOptions) -> Plan:
                                      options.adaptation_steps, stops, options.backend,
                                      tuple(options.sumo_args),
                                      level=level, penetration=share,
-                                     route_threshold=limits.get((level, r, share), -1.0),
+                                     route_threshold=thresholds.get((level, r, share), -1.0),
                                      reroute_period_s=0.0 if shared else period,
-                                     route_vtypes=route_vtypes.get(level, ()), shared=shared))
+                                     route_vtypes=route_vtypes.get(level, ()), shared=shared,
+                                     limits=options.limits))
     # smoother settings are checked here too, before anything runs
     routing.CostSmoother(np.zeros(1), options.adaptation_interval_s, options.adaptation_weight,
                          options.adaptation_steps)
@@ -366,7 +369,8 @@ def _run_task(task: RunTask) -> dict:
         result = run(RunOptions(config=task.config, end_s=task.end_s, seed=task.seed,
                                 sumo_args=tuple(sumo_args), progress=False,
                                 hooks=(controller,), backend=task.backend,
-                                log_path=Path(tmp) / "sumo.log", max_end_s=task.max_end_s))
+                                log_path=Path(tmp) / "sumo.log", max_end_s=task.max_end_s,
+                                limits=task.limits))
     meta, totals = result.listener.vehicle_totals()
     end = task.end_s if task.end_s is not None else math.inf
     base = {"demand": task.demand, "replication": task.replication, "seed": task.seed,

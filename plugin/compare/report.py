@@ -462,6 +462,7 @@ def write_report(result, out_dir: Path) -> dict:
                        + (f"moving average of {opts.adaptation_steps} samples" if opts.adaptation_steps
                           else f"exponential, weight {opts.adaptation_weight}")),
         "runs that did not complete": result.partial_runs,
+        "drivetrain limits": getattr(opts, "limits", "off"),
     }
     if opts.penetrations is not None or tuple(opts.reroute_periods_s) != (0.0,):
         settings["OD fleet"] = "yes" if p.pairs else "none"
