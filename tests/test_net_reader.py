@@ -37,12 +37,13 @@ def _sumolib_lanes(path):
             shapes.append(np.asarray(lane.getShape3D(), dtype=float))
             nxt = {c.getViaLaneID() or c.getToLane().getID() for c in lane.getOutgoing()}
             succ.append(nxt.pop() if len(nxt) == 1 else None)
-    return ids, edges, lengths, shapes, succ, params
+    return ids, edges, lengths, shapes, succ, params, net._location
 
 
 def _assert_as_sumolib(path):
-    ids, edges, lengths, shapes, succ, params = _sumolib_lanes(path)
+    ids, edges, lengths, shapes, succ, params, location = _sumolib_lanes(path)
     got = read_net(path)
+    assert got.location == location
     assert got.lane_ids == ids
     assert got.lane_edge_ids == edges
     assert got.lane_length_m.tobytes() == np.array(lengths).tobytes()

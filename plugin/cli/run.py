@@ -156,11 +156,11 @@ def write_run_reports(result, out, fig_vehicle=None) -> Path:
         fig_vehicle=fig_vehicle, text_files={"sumo.log": result.sumo_log},
         source="run", config=str(result.files.config), net_file=str(result.files.net_file),
         surfaces=result.options.surfaces, sumo_warnings=result.sumo_warnings,
-        wall_s=round(result.wall_s, 3))
+        wall_s=round(result.wall_s, 3), index_net=result.files.net_file)
 
 
 def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_files=None,
-                       **extra) -> Path:
+                       index_net=None, **extra) -> Path:
     """Write every report of an :class:`roadload.sim.book.EnergyBook` (run or FCD)."""
     from roadload.io import figures
     from roadload.io import reports
@@ -179,6 +179,8 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
             info["figures"] = figures.figure_numbers(traces, fig_vehicle)
         else:
             log.warning("vehicle '%s' was never driven: no figures", fig_vehicle)
+    if index_net is not None:  # index.html with the map of the network (roadload.io.webmap)
+        writer = _with_index(writer, index_net, edges, lambda: summary)
     summary = reports.summarise(
         vehicles, status=status, skipped=book.skipped, depletions=book.depletions,
         end_time_s=end_time_s, **extra, step_length_s=book.dt_s,
@@ -192,6 +194,18 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
     return reports.write_reports(out, vehicles=vehicles, edges=edges, summary=summary,
                                  traces=traces, begin_s=0.0, end_s=end_time_s,
                                  text_files=text_files, figure_writer=writer)
+
+
+def _with_index(figure_writer, net_file, edges, summary):
+    """A figure writer that also writes ``index.html`` (after the figures, which it shows);
+    ``summary()`` gives the summary, which exists by the time the writer is called."""
+    def write(directory):
+        from roadload.io import webmap
+
+        paths = list(figure_writer(directory)) if figure_writer is not None else []
+        return paths + [webmap.run_index(directory / "index.html", net_file, edges,
+                                         summary(), paths)]
+    return write
 
 
 def print_summary(summary: dict, path: Path) -> None:

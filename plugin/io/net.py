@@ -68,6 +68,7 @@ class NetLanes(NamedTuple):
     lane_disallow: list       #: the lanes' ``disallow`` attributes (None where missing)
     edges: list               #: (id, function, from, to) of every kept edge, in file order
     connections: list         #: the attributes of every connection kept (not to/from a connector)
+    location: dict = {}       #: the attributes of the <location> element (netOffset, projParameter, ...)
 
 
 def _open(path: Path):
@@ -101,6 +102,7 @@ def read_net(net_file) -> NetLanes:
     edge_surfaces: dict = {}
     connectors: set = set()
     outgoing: dict = {}
+    location: dict = {}
     # parser state: the kept edge being read, its lane count, the element a <param>
     # belongs to ("lane", "edge" or None) and, for surfaces, the edge element open
     state = {"edge": None, "n_lanes": 0, "in_lane": False, "any_edge": None}
@@ -146,6 +148,8 @@ def read_net(net_file) -> NetLanes:
             connections.append(attrs)
             nxt = attrs.get("via") or f"{t}_{int(attrs['toLane'])}"
             outgoing.setdefault(f"{f}_{int(attrs['fromLane'])}", set()).add(nxt)
+        elif name == "location":
+            location.update(attrs)
 
     def end(name):
         if name == "lane":
@@ -180,7 +184,7 @@ def read_net(net_file) -> NetLanes:
         successors.append(next(iter(nxt)) if nxt is not None and len(nxt) == 1 else None)
     return NetLanes(lane_ids, lane_edges, length_m, lane_start, points, successors,
                     edge_params, edge_surfaces, source, speeds, allows, disallows, edges,
-                    connections)
+                    connections, location)
 
 
 def _parse_shapes(shapes: list, lane_ids: list, source: str):
