@@ -282,7 +282,12 @@ def _run_task(task: RunTask) -> dict:
                            energy=dict.fromkeys(("battery",) + ENERGY_PARTS, 0.0),
                            teleports=0, end_s=end))
     unrouted = len(controller._schedule) - controller._next
-    return {"index": task.index, "trips": trips, "status": result.status,
+    edges = result.listener.edges  # every EV's energy per edge, for the report's map
+    used = np.flatnonzero((edges.traversals > 0) | (edges.distance_m > 0))
+    measured = {"edge_id": [result.listener.edge_ids[i] for i in used],
+                "battery_j": edges.battery_j[used], "distance_m": edges.distance_m[used],
+                "traversals": edges.traversals[used]}
+    return {"index": task.index, "trips": trips, "status": result.status, "edges": measured,
             "end_time_s": result.end_time_s, "sumo_log": result.sumo_log,
             "routing": {"demand": task.demand, "replication": task.replication,
                         "strategy": task.strategy, "routings": controller.routings,
@@ -321,6 +326,9 @@ class CompareResult:
     routing: list
     partial_runs: int
     sumo_logs: list = field(default_factory=list)
+    #: every run's electric vehicles' energy per edge, summed over the runs (edge id ->
+    #: [battery J, distance m, traversals]): the report's map
+    edges: dict = field(default_factory=dict)
 
 
 def execute(p: Plan) -> CompareResult:
@@ -354,5 +362,13 @@ def collect(p: Plan, results: list) -> CompareResult:
     order = {s: i for i, s in enumerate(STRATEGIES)}
     trips.sort(key=lambda t: (t["demand"], t["od"], order[t["strategy"]], t["replication"], t["vehicle"]))
     logs = [(p.tasks[r["index"]], r["sumo_log"]) for r in results]
+    edges: dict = {}
+    for r in results:
+        e = r.get("edges") or {"edge_id": []}
+        for k, eid in enumerate(e["edge_id"]):
+            acc = edges.setdefault(eid, [0.0, 0.0, 0])
+            acc[0] += float(e["battery_j"][k])
+            acc[1] += float(e["distance_m"][k])
+            acc[2] += int(e["traversals"][k])
     return CompareResult(p, trips, [r["routing"] for r in results],
-                         sum(r["status"] != "complete" for r in results), logs)
+                         sum(r["status"] != "complete" for r in results), logs, edges)

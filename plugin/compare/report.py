@@ -316,7 +316,7 @@ STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0
 
 
 def write_html(path: Path, title: str, settings: dict, summary, headline, routing, notes,
-               warnings=()) -> None:
+               warnings=(), map_section: str = "") -> None:
     head_cols = [c for c in HTML_COLUMNS if c[0] != "OD pair"]
     pair_cols = [c for c in HTML_COLUMNS if c[0] != "demand" or summary["demand"].nunique() > 1] \
         if not summary.empty else HTML_COLUMNS
@@ -342,6 +342,8 @@ def write_html(path: Path, title: str, settings: dict, summary, headline, routin
              "routes, <i>traffic (same route)</i> when every trip drove the shortest route "
              "anyway and the difference comes from the traffic that the rest of the fleet "
              "makes on its routes.</p>",
+             *(["<h2>Map: energy per edge and the strategies' routes</h2>", map_section]
+               if map_section else []),
              "<h2>Figures</h2>",
              "<p><img src='energy_vs_time.png' alt='energy against travel time'></p>",
              "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>",
@@ -413,6 +415,9 @@ def write_report(result, out_dir: Path) -> dict:
             figure_savings(summary, tmp / "savings_by_od.png")
             graph = road_graph(p.net_file)
             figure_routes(graph, _mode_routes(trips, p.pairs), [q.id for q in p.pairs], tmp / "routes_map.png")
+        from roadload.io.webmap import compare_map
+
+        section = compare_map(p.net_file, result.edges, trips, p.pairs, COLORS)
         write_html(tmp / "index.html", f"roadload compare: {p.config.name}", settings, summary,
-                   headline, routing, notes, warnings)
+                   headline, routing, notes, warnings, map_section=section)
     return doc
