@@ -163,7 +163,7 @@ def projection(location: dict):
 
 
 # ------------------------------------------------------------------ the data
-def _scale(values, palette, *, symmetric: bool, unit: str, title: str) -> dict:
+def colour_scale(values, palette, *, symmetric: bool, unit: str, title: str) -> dict:
     """A colour scale over the 2nd to 98th percentile of the finite values (symmetric
     about zero for grades)."""
     v = np.asarray([x for x in values if x is not None and math.isfinite(x)], dtype=float)
@@ -238,9 +238,9 @@ def map_data(geometry: EdgeGeometry, edges: dict | None = None, *, routes=(), od
         "length_m": [_round(x, 5) for x in geometry.length_m.tolist()],
         "grade_pct": [_round(x, 3) for x in geometry.grade_pct.tolist()],
         "wh_per_km": wpk, "wh_per_traversal": wpt, "traversals": trav,
-        "energy_scale": _scale(wpk, ENERGY_PALETTE, symmetric=False, unit="Wh/km",
+        "energy_scale": colour_scale(wpk, ENERGY_PALETTE, symmetric=False, unit="Wh/km",
                                title=energy_title),
-        "grade_scale": _scale(geometry.grade_pct.tolist(), GRADE_PALETTE, symmetric=True,
+        "grade_scale": colour_scale(geometry.grade_pct.tolist(), GRADE_PALETTE, symmetric=True,
                               unit="%", title="road grade"),
         "routes": [], "ods": [],
     }
@@ -328,17 +328,25 @@ MAP_JS = r"""
     return t;
   }
   var n = D.ids.length, shapes = D.xy.map(latlngs);
+  // one layer per colouring, its polylines made when it is first shown; one tooltip
+  // for the whole layer (its content from the edge under the pointer)
   function edgeLayer(key, scale) {
-    var g = L.featureGroup();
-    for (var i = 0; i < n; i++) {
-      var pl = L.polyline(shapes[i], {color: colour(scale, D[key][i]), weight: 3,
-        opacity: 0.9, className: 'rl-edge'});
-      pl.rlIndex = i;
-      pl.bindTooltip(function (l) { return tip(l.rlIndex); }, {sticky: true, className: 'rl-tip'});
-      g.addLayer(pl);
-    }
+    var g = L.featureGroup(), made = false;
+    g.on('add', function () {
+      if (made) return;
+      made = true;
+      for (var i = 0; i < n; i++) {
+        var pl = L.polyline(shapes[i], {color: colour(scale, D[key][i]), weight: 3,
+          opacity: 0.9, className: 'rl-edge'});
+        pl.rlIndex = i;
+        g.addLayer(pl);
+      }
+    });
+    g.bindTooltip(function (l) { return tip(l.rlIndex); }, {sticky: true, className: 'rl-tip'});
     return g;
   }
+  var bounds = L.latLngBounds([]);
+  shapes.forEach(function (s) { s.forEach(function (p) { bounds.extend(p); }); });
   var energyName = 'edges: ' + D.energy_scale.title + ' [' + D.energy_scale.unit + ']';
   var gradeName = 'edges: ' + D.grade_scale.title + ' [' + D.grade_scale.unit + ']';
   var bases = {}, scales = {};
@@ -383,6 +391,7 @@ MAP_JS = r"""
       (s.none ? '<div><span style="display:inline-block;width:24px;height:4px;vertical-align:middle;background:' +
         s.none + '"></span> not driven</div>' : '');
   };
+  map.fitBounds(bounds, {padding: [10, 10]});  // the view first: the edges are drawn once
   bases[energyName].addTo(map);
   legend.addTo(map);
   legend.show(energyName);
@@ -391,7 +400,6 @@ MAP_JS = r"""
   if (overlays['origins (O) and destinations (D)']) overlays['origins (O) and destinations (D)'].addTo(map);
   L.control.layers(bases, overlays, {collapsed: false}).addTo(map);
   L.control.scale({imperial: false}).addTo(map);
-  map.fitBounds(bases[energyName].getBounds(), {padding: [10, 10]});
   window.roadloadMap = {map: map, edges: n, layers: bases, routes: routeGroups, data: D,
                        readyMs: performance.now()};
 })();
