@@ -40,6 +40,16 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-figures", action="store_true", help="draw no figures")
     parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo",
                         help="SUMO in this process (libsumo) or a sumo process (traci)")
+    g = parser.add_argument_group("sumo-gui")
+    g.add_argument("--gui", action="store_true",
+                   help="run in sumo-gui, vehicles coloured by the model, then show the "
+                        "edges coloured by the measured energy (the reports are the same)")
+    g.add_argument("--gui-color", choices=("power", "soc"), default="power",
+                   help="colour vehicles by battery power [kW] or state of charge [%%]")
+    g.add_argument("--gui-screenshots", default=None, metavar="DIR",
+                   help="save sumo-gui's view at the end of the run (vehicles.png, with "
+                        "vehicles.png.json) and of the edges (edges.png) into DIR, and "
+                        "close sumo-gui by itself (for scripts; needs an end time)")
 
 
 def add_model_arguments(parser) -> None:
@@ -124,28 +134,93 @@ def main(options) -> int:
         trace.append(fig_vehicle)
     if options.end is not None and not options.end > 0:
         raise UserError(f"--end must be positive, got {options.end}")
+    gui = _Gui(options, cfg) if options.gui or options.gui_screenshots else None
     ropts = RunOptions(config=cfg, end_s=options.end, seed=options.seed, settings=settings,
                        wind_speed_mps=options.wind_speed_mps,
                        wind_from_deg=options.wind_from_deg, grade_source=options.grade_source,
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
-                       backend=options.backend)
+                       backend=options.backend, **(gui.run_options() if gui else {}))
     # the report modules load on the other core while SUMO steps (pandas for the traces,
     # matplotlib for the figures); an error of the run waits for them too (no thread
     # left importing while the process exits)
     imports = import_in_background("roadload.io.reports", *(["pandas"] if trace else []),
                                    *(["matplotlib"] if fig_vehicle else []))
     try:
-        result = run(ropts)
+        try:
+            result = run(ropts)
+        finally:
+            imports.join()
+        path = write_run_reports(result, out, fig_vehicle)
+        summary = json.loads((path / "summary.json").read_text())
+        if options.json:
+            print(json.dumps(summary, indent=2))
+        else:
+            print_summary(summary, path)
+        if gui:
+            gui.finish(result, path)
     finally:
-        imports.join()
-    path = write_run_reports(result, out, fig_vehicle)
-    summary = json.loads((path / "summary.json").read_text())
-    if options.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        print_summary(summary, path)
+        if gui:
+            gui.close()
     return 0 if result.status == "complete" else 130
+
+
+class _Gui:
+    """``--gui``: sumo-gui's settings, the colouring hook, the end view."""
+
+    def __init__(self, options, cfg):
+        import os
+        import tempfile
+
+        from roadload.sim import gui
+        from roadload.sim.runner import read_sumocfg
+
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise UserError("--gui needs a display and DISPLAY is not set (for screenshots "
+                            "without one: xvfb-run roadload run ... --gui-screenshots DIR)")
+        self.gui = gui
+        self.shots = Path(options.gui_screenshots) if options.gui_screenshots else None
+        self.dir = Path(tempfile.mkdtemp(prefix="roadload-gui-"))
+        scale = gui.SCALES[options.gui_color]
+        shot = None
+        if self.shots is not None:
+            files = read_sumocfg(cfg)
+            end = options.end if options.end is not None else files.end_s
+            if end is None:
+                raise UserError("--gui-screenshots needs an end time: give --end")
+            self.shots.mkdir(parents=True, exist_ok=True)
+            step = files.step_length_s or 1.0
+            shot = (self.shots / "vehicles.png", -1, -1, end - 2 * step)  # the view as it is
+        self.colours = gui.VehicleColours(scale, shot)
+        self.settings = gui.write_run_settings(self.dir / "run.settings.xml", scale)
+
+    def run_options(self) -> dict:
+        return {"program": "sumo-gui", "hooks": (self.colours,),
+                "sumo_args": tuple(self.gui.gui_arguments(self.settings))}
+
+    def finish(self, result, path: Path) -> None:
+        """After the reports: the edges coloured by energy in a sumo-gui of their own."""
+        import csv
+        import sys
+
+        with open(path / "edges.csv", newline="") as f:
+            wpk = [float(r["wh_per_km"]) for r in csv.DictReader(f) if r["wh_per_km"]]
+        shot = self.shots / "edges.png" if self.shots is not None else None
+        settings = self.gui.write_edge_settings(self.dir / "edges.settings.xml",
+                                                {"wh_per_km": wpk}, snapshot=shot)
+        if shot is None:
+            print("roadload: sumo-gui shows the energy per edge of edgedata.xml; close "
+                  "its window to finish", file=sys.stderr)
+        elif not self.colours.shot_taken:
+            log.warning("the run ended before the time of the vehicles' screenshot")
+        self.gui.show_edges(result.files.net_file, path / "edgedata.xml", settings,
+                            quit_at_once=shot is not None)
+
+    def close(self) -> None:
+        import shutil
+
+        shutil.rmtree(self.dir, ignore_errors=True)
+
 
 
 def write_run_reports(result, out, fig_vehicle=None) -> Path:

@@ -308,7 +308,7 @@ class Connection:
 
 
 def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | None = None,
-          label: str | None = None) -> Connection:
+          label: str | None = None, program: str = "sumo") -> Connection:
     """Start SUMO with ``sumo_args`` (everything after the binary name).
 
     Parameters
@@ -321,6 +321,10 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
         Where SUMO's messages go; a temporary file by default.
     label : str, optional
         traci connection label (several traci simulations at once).
+    program : {"sumo", "sumo-gui"}
+        The binary: ``sumo-gui`` opens SUMO's window (with either backend: the wheel's
+        libsumo drives its GUI too); :func:`gui_screenshot` and the other ``gui_``
+        functions below work on it.
 
     Raises
     ------
@@ -334,7 +338,7 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
         os.close(fd)
         log_path = Path(name)
     log_path = Path(log_path)
-    cmd = [binary("sumo")] + list(sumo_args)
+    cmd = [binary(program)] + list(sumo_args)
     capture = None
     try:
         if backend == "libsumo":
@@ -342,6 +346,8 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
             with capture:
                 api.start(cmd)
             conn = Connection(api, backend, log_path, capture)
+            if program == "sumo-gui":
+                _wait_for_gui_view(api)
         else:
             kwargs = {"label": label} if label else {}
             # SUMO writes every message to --log; its stdout (the verbose "Loading ..."
@@ -802,3 +808,73 @@ def vehicle_ids(conn: Connection) -> set:
 
 def is_sumo_error(exc: BaseException) -> bool:
     return isinstance(exc, _error_types())
+
+
+# ------------------------------------------------------------------ sumo-gui (roadload run --gui)
+#: sumo-gui's first (only) view.
+GUI_VIEW = "View #0"
+
+
+def set_vehicle_parameter(conn: Connection, ids, key: str, values) -> None:
+    """Set the generic parameter ``key`` of vehicles (``vehicle.setParameter``), e.g.
+    for sumo-gui's colouring "by param (numerical)"; values are written with 4
+    decimals. A vehicle that left meanwhile is passed over."""
+    set_param = conn.api.vehicle.setParameter
+    for vid, value in zip(ids, values):
+        try:
+            set_param(vid, key, f"{value:.4f}")
+        except _error_types():
+            pass
+
+
+def vehicle_xy(conn: Connection, ids) -> np.ndarray:
+    """(n, 2) positions of vehicles in the network's coordinates. [m]"""
+    get = conn.api.vehicle.getPosition
+    return np.array([get(v) for v in ids], dtype=float).reshape(-1, 2)
+
+
+def gui_screenshot(conn: Connection, path, width: int, height: int) -> None:
+    """Ask sumo-gui for a screenshot of its view (``gui.screenshot``): SUMO draws it
+    during the next simulation step."""
+    conn.api.gui.screenshot(GUI_VIEW, str(path), int(width), int(height))
+
+
+def gui_boundary(conn: Connection) -> tuple:
+    """The network area sumo-gui's view shows: (xmin, ymin, xmax, ymax). [m]"""
+    (x0, y0), (x1, y1) = conn.api.gui.getBoundary(GUI_VIEW)
+    return float(x0), float(y0), float(x1), float(y1)
+
+
+def _wait_for_gui_view(api, timeout_s: float = 120.0) -> None:
+    """libsumo's sumo-gui loads the scenario in a thread of its own after ``start``
+    returns; until its view is there the simulation expects no vehicles (a loop would
+    end at once). Wait for the view."""
+    import time
+
+    t0 = time.monotonic()
+    while not api.gui.getIDList():
+        if time.monotonic() - t0 > timeout_s:
+            raise UserError(f"sumo-gui did not show the scenario within {timeout_s:.0f} s")
+        time.sleep(0.02)
+
+
+def show_in_gui(sumo_args: list[str], *, wait: bool = True):
+    """Open a sumo-gui of its own with ``sumo_args`` (no simulation through this
+    process; e.g. a network with ``--edgedata-files`` to colour by). Waits for it to
+    end when ``wait`` (the user closes the window, or ``--quit-on-end``), returning
+    its exit code; else returns the process."""
+    proj_data_env()
+    proc = subprocess.Popen([binary("sumo-gui")] + list(sumo_args), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    if not wait:
+        return proc
+    try:
+        _, err = proc.communicate()
+    except KeyboardInterrupt:
+        proc.terminate()
+        proc.wait()
+        return proc.returncode
+    if proc.returncode:
+        lines = [ln for ln in (err or "").splitlines() if ln.startswith("Error")]
+        raise UserError(f"sumo-gui failed: {lines[0] if lines else (err or '').strip()[-300:]}")
+    return proc.returncode

@@ -223,6 +223,7 @@ class RunOptions:
     hooks: tuple = ()
     log_path: Path | None = None
     max_end_s: float | None = None        # never step past this time [s] (None: no cap)
+    program: str = "sumo"                 # or "sumo-gui" (roadload run --gui: roadload.sim.gui)
 
 
 @dataclass
@@ -286,7 +287,7 @@ def run(options: RunOptions) -> RunResult:
         log_path = Path(name)
     try:
         conn = adapter.start(sumo_arguments(files, options), backend=options.backend,
-                             log_path=log_path)
+                             log_path=log_path, program=options.program)
     except BaseException:
         if options.log_path is None:
             log_path.unlink(missing_ok=True)
