@@ -1,7 +1,9 @@
 """``roadload run --gui``: the run in sumo-gui under Xvfb, checked through SUMO's own
-screenshots (``gui.screenshot`` and a settings file's ``<snapshot>``).
+screenshots (a gui settings file's ``<snapshot>``: traci's ``gui.screenshot`` hung
+sumo-gui in about 1 of 10 runs here, SUMO issue #10874).
 
-The same run without and with ``--gui`` gives byte-identical reports; the vehicles'
+The same run without ``--gui`` (over traci, as ``--gui`` runs) and with it gives
+byte-identical reports; the vehicles'
 screenshot is not blank and each strongly coloured vehicle is drawn, where SUMO says it
 is, in the colour the scale gives its battery power (and not in the colour of the
 opposite power); the value behind the colour is the traced battery power of that step;
@@ -64,7 +66,8 @@ def _roadload(args, env=None, timeout=240):
 @pytest.fixture(scope="module")
 def runs(display, tmp_path_factory):
     base = tmp_path_factory.mktemp("gui")
-    plain = _roadload(["run", "hilltown", "--end", END_S, "--out", str(base / "plain")])
+    plain = _roadload(["run", "hilltown", "--end", END_S, "--backend", "traci",
+                       "--out", str(base / "plain")])
     assert plain.returncode == 0, plain.stderr
     with open(base / "plain" / "vehicles.csv", newline="") as f:
         running = [r["vehicle_id"] for r in csv.DictReader(f)

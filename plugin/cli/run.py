@@ -42,8 +42,9 @@ def add_arguments(parser) -> None:
                         help="SUMO in this process (libsumo) or a sumo process (traci)")
     g = parser.add_argument_group("sumo-gui")
     g.add_argument("--gui", action="store_true",
-                   help="run in sumo-gui, vehicles coloured by the model, then show the "
-                        "edges coloured by the measured energy (the reports are the same)")
+                   help="run in sumo-gui (over traci), vehicles coloured by the model, then "
+                        "show the edges coloured by the measured energy (the reports are "
+                        "those of --backend traci)")
     g.add_argument("--gui-color", choices=("power", "soc"), default="power",
                    help="colour vehicles by battery power [kW] or state of charge [%%]")
     g.add_argument("--gui-screenshots", default=None, metavar="DIR",
@@ -140,7 +141,7 @@ def main(options) -> int:
                        wind_from_deg=options.wind_from_deg, grade_source=options.grade_source,
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
-                       backend=options.backend, **(gui.run_options() if gui else {}))
+                       **(gui.run_options() if gui else {"backend": options.backend}))
     # the report modules load on the other core while SUMO steps (pandas for the traces,
     # matplotlib for the figures); an error of the run waits for them too (no thread
     # left importing while the process exits)
@@ -190,12 +191,13 @@ class _Gui:
                 raise UserError("--gui-screenshots needs an end time: give --end")
             self.shots.mkdir(parents=True, exist_ok=True)
             step = files.step_length_s or 1.0
-            shot = (self.shots / "vehicles.png", -1, -1, end - 2 * step)  # the view as it is
+            # the view at the end of the run: sumo-gui's snapshot of the last step but one
+            shot = ((self.shots / "vehicles.png").resolve(), end - step)
         self.colours = gui.VehicleColours(scale, shot)
-        self.settings = gui.write_run_settings(self.dir / "run.settings.xml", scale)
+        self.settings = gui.write_run_settings(self.dir / "run.settings.xml", scale, shot)
 
     def run_options(self) -> dict:
-        return {"program": "sumo-gui", "hooks": (self.colours,),
+        return {"program": "sumo-gui", "backend": "traci", "hooks": (self.colours,),
                 "sumo_args": tuple(self.gui.gui_arguments(self.settings))}
 
     def finish(self, result, path: Path) -> None:

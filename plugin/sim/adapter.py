@@ -322,15 +322,19 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
     label : str, optional
         traci connection label (several traci simulations at once).
     program : {"sumo", "sumo-gui"}
-        The binary: ``sumo-gui`` opens SUMO's window (with either backend: the wheel's
-        libsumo drives its GUI too); :func:`gui_screenshot` and the other ``gui_``
-        functions below work on it.
+        The binary: ``sumo-gui`` opens SUMO's window, over traci only (the wheel's
+        libsumo can drive its GUI too, but its ``close`` hung in 1 of about 10 runs under
+        Xvfb, and before its scenario has loaded, in a thread of its own, the
+        simulation expects no vehicles); :func:`gui_boundary` and the other
+        sumo-gui functions below work on it.
 
     Raises
     ------
     UserError
         When SUMO refuses to load, with SUMO's own message.
     """
+    if program != "sumo" and backend != "traci":
+        raise UserError(f"{program} runs over traci (backend 'traci'), not {backend}")
     api = _api(backend)
     proj_data_env()  # libsumo's libproj (and a traci child's) finds its proj.db
     if log_path is None:
@@ -346,8 +350,6 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
             with capture:
                 api.start(cmd)
             conn = Connection(api, backend, log_path, capture)
-            if program == "sumo-gui":
-                _wait_for_gui_view(api)
         else:
             kwargs = {"label": label} if label else {}
             # SUMO writes every message to --log; its stdout (the verbose "Loading ..."
@@ -833,29 +835,10 @@ def vehicle_xy(conn: Connection, ids) -> np.ndarray:
     return np.array([get(v) for v in ids], dtype=float).reshape(-1, 2)
 
 
-def gui_screenshot(conn: Connection, path, width: int, height: int) -> None:
-    """Ask sumo-gui for a screenshot of its view (``gui.screenshot``): SUMO draws it
-    during the next simulation step."""
-    conn.api.gui.screenshot(GUI_VIEW, str(path), int(width), int(height))
-
-
 def gui_boundary(conn: Connection) -> tuple:
     """The network area sumo-gui's view shows: (xmin, ymin, xmax, ymax). [m]"""
     (x0, y0), (x1, y1) = conn.api.gui.getBoundary(GUI_VIEW)
     return float(x0), float(y0), float(x1), float(y1)
-
-
-def _wait_for_gui_view(api, timeout_s: float = 120.0) -> None:
-    """libsumo's sumo-gui loads the scenario in a thread of its own after ``start``
-    returns; until its view is there the simulation expects no vehicles (a loop would
-    end at once). Wait for the view."""
-    import time
-
-    t0 = time.monotonic()
-    while not api.gui.getIDList():
-        if time.monotonic() - t0 > timeout_s:
-            raise UserError(f"sumo-gui did not show the scenario within {timeout_s:.0f} s")
-        time.sleep(0.02)
 
 
 def show_in_gui(sumo_args: list[str], *, wait: bool = True):
@@ -875,6 +858,9 @@ def show_in_gui(sumo_args: list[str], *, wait: bool = True):
         proc.wait()
         return proc.returncode
     if proc.returncode:
-        lines = [ln for ln in (err or "").splitlines() if ln.startswith("Error")]
-        raise UserError(f"sumo-gui failed: {lines[0] if lines else (err or '').strip()[-300:]}")
+        lines = [ln for ln in (err or "").splitlines()
+                 if ln.strip() and not ln.startswith("Fontconfig")]
+        errors = [ln for ln in lines if ln.startswith("Error")] or lines[-1:]
+        raise UserError(f"sumo-gui failed (exit code {proc.returncode})"
+                        + (f": {errors[0]}" if errors else ""))
     return proc.returncode

@@ -1,7 +1,7 @@
 """``roadload run --gui``: the run in sumo-gui, the model in the loop, then the edges.
 
-The same simulation as without ``--gui`` (the same backend, the same listener: the
-wheel's libsumo drives sumo-gui as it drives sumo), with
+The same simulation as ``roadload run --backend traci`` (sumo-gui is a process of its
+own, driven over traci; the listener reads it as it reads sumo), with
 
 - every electric vehicle coloured by its battery power over the last step [kW] (or its
   state of charge [%], ``--gui-color soc``): :class:`VehicleColours`, a listener hook,
@@ -14,8 +14,9 @@ wheel's libsumo drives sumo-gui as it drives sumo), with
   (:func:`write_edge_settings`), so that the window shows what ``edges.csv`` holds.
 
 Nothing the model counts depends on the colouring (a vehicle parameter changes no
-motion): the reports are byte for byte those of the same run without ``--gui``
-(``tests/test_gui.py``).
+motion): the reports are byte for byte those of the same run with ``--backend traci``
+and without ``--gui`` (``tests/test_gui.py``). (They differ from libsumo's in the 8th
+digit: the two backends' runs differ so, with or without a GUI.)
 
 sumo-gui's settings select colour schemes by their place in its list; the places below
 are those of SUMO 1.28 (read back from the legend's title in sumo-gui 1.28's
@@ -76,9 +77,13 @@ def _entries(entries) -> str:
                    for v, (r, g, b) in entries)
 
 
-def write_run_settings(path: Path, scale: Scale) -> Path:
+def write_run_settings(path: Path, scale: Scale, snapshot=None) -> Path:
     """sumo-gui settings for the run: vehicles coloured by ``scale.param`` with the
-    vehicle colour legend, drawn six times their size so that they show on a city."""
+    vehicle colour legend, drawn six times their size so that they show on a city;
+    ``snapshot`` (file, time [s]): sumo-gui saves its view then."""
+    shot = ""
+    if snapshot is not None:
+        shot = f'  <snapshot file={quoteattr(str(snapshot[0]))} time="{snapshot[1]:.3f}"/>\n'
     path.write_text(
         '<viewsettings>\n  <scheme name="roadload">\n'
         # roads mid grey, so that light and dark vehicle colours both show
@@ -89,7 +94,7 @@ def write_run_settings(path: Path, scale: Scale) -> Path:
         '      <colorScheme name="by param (numerical)" interpolated="1">\n'
         f"{_entries(scale.entries)}      </colorScheme>\n    </vehicles>\n"
         '    <legend showSizeLegend="1" showColorLegend="0" showVehicleColorLegend="1"/>\n'
-        "  </scheme>\n</viewsettings>\n", encoding="utf-8")
+        f"  </scheme>\n{shot}</viewsettings>\n", encoding="utf-8")
     return path
 
 
@@ -133,9 +138,13 @@ class VehicleColours:
     parameter sumo-gui colours by. Vehicles the model does not compute keep sumo-gui's
     "missing data" colour.
 
-    ``screenshot``: (path, width, height, time_s): the view is saved at the step that
-    starts at ``time_s`` (SUMO draws a screenshot during the step after the request),
-    with ``<path>.json`` beside it: per vehicle its value and position then.
+    ``screenshot``: (path, time_s) of the snapshot that the settings file
+    (:func:`write_run_settings`) asks sumo-gui for: ``<path>.json`` gets, per vehicle,
+    the value it was drawn with and its position. sumo-gui draws the snapshot of time
+    t as its step from t begins, with the values this hook set after the step to t
+    (found so: the colours in the snapshot match these values, and not those of a step
+    before); the positions (SUMO's, the vehicle's front) are those drawn and, as
+    ``x_after_m``, one step later.
     """
 
     def __init__(self, scale: Scale, screenshot=None):
@@ -143,53 +152,58 @@ class VehicleColours:
         self.screenshot = screenshot
         self._last_j: dict = {}
         self._shot_rows = None
+        self._shot_time = None
         self.shot_taken = False
 
-    def __call__(self, listener, time_s: float) -> None:
-        conn = listener.conn
-        ids = sorted(adapter.vehicle_ids(conn))
+    def values(self, listener, ids):
+        """(ids shown, values) of the vehicles in ``ids`` that the model computes."""
         slots = listener.slots_of(ids)
         mine = slots >= 0
         ids = [v for v, m in zip(ids, mine) if m]
         slots = slots[mine]
         t = listener.table
         if self.scale is SOC:
-            values = 100.0 * t.charge_wh[slots] / t.capacity_wh[slots]
-            shown = list(ids)
-        else:
-            now = t.battery_j[slots]
-            last = self._last_j
-            shown, values = [], []
-            for vid, j in zip(ids, now.tolist()):
-                before = last.get(vid)
-                if before is not None:
-                    shown.append(vid)
-                    values.append((j - before) / listener.dt_s / 1000.0)
-            self._last_j = dict(zip(ids, now.tolist()))
-            values = np.array(values)
+            return ids, 100.0 * t.charge_wh[slots] / t.capacity_wh[slots]
+        now = t.battery_j[slots].tolist()
+        last = self._last_j
+        shown, values = [], []
+        for vid, j in zip(ids, now):
+            before = last.get(vid)
+            if before is not None:
+                shown.append(vid)
+                values.append((j - before) / listener.dt_s / 1000.0)
+        self._last_j = dict(zip(ids, now))
+        return shown, np.array(values)
+
+    def __call__(self, listener, time_s: float) -> None:
+        conn = listener.conn
+        shown, values = self.values(listener, sorted(adapter.vehicle_ids(conn)))
+        if self.screenshot is not None and not self.shot_taken:
+            self._record(conn, listener.dt_s, time_s, shown, values)
         adapter.set_vehicle_parameter(conn, shown, self.scale.param, values)
-        if self.screenshot is None:
-            return
-        path, width, height, at_s = self.screenshot
-        if self._shot_rows is not None:  # the step the screenshot was drawn in
-            xy = adapter.vehicle_xy(conn, [r["vehicle_id"] for r in self._shot_rows])
-            for r, (x, y) in zip(self._shot_rows, xy.tolist()):
-                r["x_after_m"], r["y_after_m"] = x, y
-            x0, y0, x1, y1 = adapter.gui_boundary(conn)
-            Path(str(path) + ".json").write_text(json.dumps(
-                {"time_s": self._shot_time, "param": self.scale.param, "unit": self.scale.unit,
-                 "view_boundary_m": [x0, y0, x1, y1], "width_px": width, "height_px": height,
-                 "vehicles": self._shot_rows}, indent=1) + "\n")
-            self._shot_rows = None
-            self.shot_taken = True
-        elif not self.shot_taken and time_s >= at_s - 1e-9:
-            adapter.gui_screenshot(conn, path, width, height)
+
+    def _record(self, conn, dt_s, time_s, shown, values) -> None:
+        path, at_s = self.screenshot
+        if self._shot_rows is None and time_s >= at_s - 1.5 * dt_s:
+            # the values in place when sumo-gui draws time at_s (set after the step to it)
             xy = adapter.vehicle_xy(conn, shown)
             self._shot_time = time_s
             self._shot_rows = [{"vehicle_id": v, "value": float(val), "x_m": x, "y_m": y}
                                for v, val, (x, y) in zip(shown, np.asarray(values).tolist(),
-                                                         xy.tolist())
-                               if math.isfinite(val)]
+                                                         xy.tolist()) if math.isfinite(val)]
+        elif self._shot_rows is not None:  # the step sumo-gui drew
+            ids = [r["vehicle_id"] for r in self._shot_rows]
+            gone = set(ids) - adapter.vehicle_ids(conn)
+            rows = [r for r in self._shot_rows if r["vehicle_id"] not in gone]
+            xy = adapter.vehicle_xy(conn, [r["vehicle_id"] for r in rows])
+            for r, (x, y) in zip(rows, xy.tolist()):
+                r["x_after_m"], r["y_after_m"] = x, y
+            x0, y0, x1, y1 = adapter.gui_boundary(conn)
+            Path(str(path) + ".json").write_text(json.dumps(
+                {"time_s": self._shot_time, "drawn_at_s": at_s, "param": self.scale.param,
+                 "unit": self.scale.unit, "view_boundary_m": [x0, y0, x1, y1],
+                 "vehicles": rows}, indent=1) + "\n")
+            self.shot_taken = True
 
 
 def gui_arguments(settings: Path, *, window=(1280, 800)) -> list:
