@@ -58,7 +58,7 @@ def display():
     proc.wait(timeout=10)
 
 
-def _roadload(args, env=None, timeout=240):
+def _roadload(args, env=None, timeout=900):  # (a --gui run takes 15-90 s on a busy host)
     return subprocess.run([sys.executable, "-m", "roadload.cli.main", "-q", *args],
                           capture_output=True, text=True, env=env, timeout=timeout)
 
@@ -124,8 +124,11 @@ def test_the_vehicles_are_drawn_in_the_colours_of_the_power_scale(runs):
     row = tr[(tr["vehicle_id"] == traced) & (np.isclose(tr["time_s"], shot["time_s"]))]
     mine = [v for v in shot["vehicles"] if v["vehicle_id"] == traced]
     assert len(row) == 1 and len(mine) == 1
-    assert mine[0]["value"] == pytest.approx(row["battery_w"].iloc[0] / 1000.0, rel=1e-9,
-                                             abs=1e-9)
+    assert mine[0]["model_value"] == pytest.approx(row["battery_w"].iloc[0] / 1000.0,
+                                                   rel=1e-9, abs=1e-9)
+    # and what sumo-gui was given to draw is within the scale's resolution of the model
+    for v in shot["vehicles"]:
+        assert abs(v["value"] - v["model_value"]) <= gui.POWER.resolution
 
 
 def test_the_edges_are_drawn_by_their_energy_with_sumos_edgedata_colouring(runs):

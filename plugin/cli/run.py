@@ -224,7 +224,6 @@ class _Gui:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-
 def write_run_reports(result, out, fig_vehicle=None) -> Path:
     """Write the reports (and figures) of a :class:`roadload.sim.runner.RunResult`."""
     lis = result.listener

@@ -52,6 +52,7 @@ class Scale:
     title: str
     unit: str
     entries: tuple   #: ((value, (r, g, b)), ...), increasing values
+    resolution: float  #: a vehicle's parameter is set again when its value moved by more
 
     def rgb(self, value: float) -> tuple:
         """The colour sumo-gui draws for ``value`` (linear between the entries, the end
@@ -64,11 +65,11 @@ class Scale:
 #: Battery power over the step [kW]: recuperation blue, 0 grey, traction yellow to red.
 POWER = Scale("roadload.battery_kw", "battery power", "kW", (
     (-40.0, (49, 54, 149)), (-10.0, (116, 173, 209)), (0.0, (210, 210, 210)),
-    (10.0, (254, 224, 144)), (30.0, (244, 109, 67)), (60.0, (165, 0, 38))))
+    (10.0, (254, 224, 144)), (30.0, (244, 109, 67)), (60.0, (165, 0, 38))), 0.25)
 #: State of charge [%]: red empty, green full.
 SOC = Scale("roadload.soc_pct", "state of charge", "%", (
     (0.0, (215, 48, 39)), (20.0, (252, 141, 89)), (50.0, (254, 224, 139)),
-    (80.0, (145, 207, 96)), (100.0, (26, 152, 80))))
+    (80.0, (145, 207, 96)), (100.0, (26, 152, 80))), 0.1)
 SCALES = {"power": POWER, "soc": SOC}
 
 
@@ -151,6 +152,7 @@ class VehicleColours:
         self.scale = scale
         self.screenshot = screenshot
         self._last_j: dict = {}
+        self._set: dict = {}  # vehicle -> the value its parameter holds
         self._shot_rows = None
         self._shot_time = None
         self.shot_taken = False
@@ -178,9 +180,18 @@ class VehicleColours:
     def __call__(self, listener, time_s: float) -> None:
         conn = listener.conn
         shown, values = self.values(listener, sorted(adapter.vehicle_ids(conn)))
+        # a traci call per vehicle and step is most of a --gui run's time: a parameter
+        # is set again only when the value moved by more than the scale's resolution
+        held, res = self._set, self.scale.resolution
+        change = [(v, x) for v, x in zip(shown, np.asarray(values).tolist())
+                  if not abs(x - held.get(v, math.inf)) <= res]
+        adapter.set_vehicle_parameter(conn, [v for v, _ in change], self.scale.param,
+                                      [x for _, x in change])
+        held.update(change)
+        if len(held) > 2 * len(shown) + 64:  # forget the vehicles gone
+            self._set = {v: held[v] for v in shown}
         if self.screenshot is not None and not self.shot_taken:
             self._record(conn, listener.dt_s, time_s, shown, values)
-        adapter.set_vehicle_parameter(conn, shown, self.scale.param, values)
 
     def _record(self, conn, dt_s, time_s, shown, values) -> None:
         path, at_s = self.screenshot
@@ -188,7 +199,10 @@ class VehicleColours:
             # the values in place when sumo-gui draws time at_s (set after the step to it)
             xy = adapter.vehicle_xy(conn, shown)
             self._shot_time = time_s
-            self._shot_rows = [{"vehicle_id": v, "value": float(val), "x_m": x, "y_m": y}
+            # "value": what the parameter holds (what sumo-gui draws); "model_value":
+            # the model's value of this step (within the scale's resolution of it)
+            self._shot_rows = [{"vehicle_id": v, "value": self._set[v], "model_value": val,
+                                "x_m": x, "y_m": y}
                                for v, val, (x, y) in zip(shown, np.asarray(values).tolist(),
                                                          xy.tolist()) if math.isfinite(val)]
         elif self._shot_rows is not None:  # the step sumo-gui drew
