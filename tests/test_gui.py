@@ -1,6 +1,6 @@
 """``roadload run --gui``: the run in sumo-gui under Xvfb, checked through SUMO's own
-screenshots (a gui settings file's ``<snapshot>``: traci's ``gui.screenshot`` hung
-sumo-gui in about 1 of 10 runs here, SUMO issue #10874).
+screenshots (a gui settings file's ``<snapshot>``; traci's ``gui.screenshot`` is known
+to hang sumo-gui at full speed, SUMO issue #10874).
 
 The same run without ``--gui`` (over traci, as ``--gui`` runs) and with it gives
 byte-identical reports; the vehicles'

@@ -323,9 +323,9 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
         traci connection label (several traci simulations at once).
     program : {"sumo", "sumo-gui"}
         The binary: ``sumo-gui`` opens SUMO's window, over traci only (the wheel's
-        libsumo can drive its GUI too, but its ``close`` hung in 1 of about 10 runs under
-        Xvfb, and before its scenario has loaded, in a thread of its own, the
-        simulation expects no vehicles); :func:`gui_boundary` and the other
+        libsumo can drive its GUI too, but until its scenario has loaded, in a thread
+        of its own, the simulation expects no vehicles, and runs hung after their last
+        step three times in about 25 under Xvfb); :func:`gui_boundary` and the other
         sumo-gui functions below work on it.
 
     Raises
