@@ -239,9 +239,9 @@ def map_data(geometry: EdgeGeometry, edges: dict | None = None, *, routes=(), od
         "grade_pct": [_round(x, 3) for x in geometry.grade_pct.tolist()],
         "wh_per_km": wpk, "wh_per_traversal": wpt, "traversals": trav,
         "energy_scale": colour_scale(wpk, ENERGY_PALETTE, symmetric=False, unit="Wh/km",
-                               title=energy_title),
-        "grade_scale": colour_scale(geometry.grade_pct.tolist(), GRADE_PALETTE, symmetric=True,
-                              unit="%", title="road grade"),
+                                     title=energy_title),
+        "grade_scale": colour_scale(geometry.grade_pct.tolist(), GRADE_PALETTE,
+                                    symmetric=True, unit="%", title="road grade"),
         "routes": [], "ods": [],
     }
     for r in routes:
