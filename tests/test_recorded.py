@@ -27,10 +27,14 @@ pytestmark = pytest.mark.sumo
 RECORDED = Path(__file__).parent / "data" / "recorded"
 #: summary.json fields that differ between runs of the same inputs.
 VOLATILE = ("wall_s", "config", "net_file", "fcd_file")
+#: Report files added since the recording (no result in them changed): ``index.html``
+#: of ``roadload run``, the map (issue 28; tests/test_webmap.py checks it). They are left
+#: out of the comparison and out of summary.json's list of files.
+ADDED = ("index.html",)
 
 
 def _compare(out: Path, ref: Path) -> None:
-    assert sorted(p.name for p in out.iterdir()) == sorted(
+    assert sorted(p.name for p in out.iterdir() if p.name not in ADDED) == sorted(
         p.name for p in ref.iterdir()), out
     for f in sorted(ref.iterdir()):
         got = out / f.name
@@ -39,11 +43,14 @@ def _compare(out: Path, ref: Path) -> None:
             for k in VOLATILE:
                 a.pop(k, None)
                 b.pop(k, None)
+            a["files"] = [n for n in a["files"] if n not in ADDED]
             assert a == b
             # and the rest of the file as written, byte for byte
             strip = lambda t: "\n".join(l for l in t.splitlines()  # noqa: E731
                                         if not any(l.strip().startswith(f'"{k}"')
-                                                   for k in VOLATILE))
+                                                   for k in VOLATILE)
+                                        and l.strip().rstrip(",") not in
+                                        [f'"{n}"' for n in ADDED])
             assert strip(got.read_text()) == strip(f.read_text())
         elif f.suffix == ".parquet":
             ta, tb = pq.read_table(got), pq.read_table(f)
