@@ -394,6 +394,11 @@ def _run_task(task: RunTask) -> dict:
                            energy=dict.fromkeys(("battery",) + ENERGY_PARTS, 0.0),
                            teleports=0, end_s=end))
     unrouted = len(controller._schedule) - controller._next
+    edges = result.listener.edges  # every EV's energy per edge, for the report's map
+    used = np.flatnonzero((edges.traversals > 0) | (edges.distance_m > 0))
+    measured = {"edge_id": [result.listener.edge_ids[i] for i in used],
+                "battery_j": edges.battery_j[used].tolist(), "distance_m": edges.distance_m[used].tolist(),
+                "traversals": edges.traversals[used].tolist()}  # (JSON: the store of runs)
     net = controller.network
     vehicles = _network_vehicles(task, meta, totals, net, end) if task.penetration is not None else []
     extra = {}
@@ -404,7 +409,7 @@ def _run_task(task: RunTask) -> dict:
         controller.clamped += net.clamped
         controller.searched += net.searched
         controller.routes_with_clamp += net.routes_with_clamp
-    return {"index": task.index, "trips": trips, "status": result.status,
+    return {"index": task.index, "trips": trips, "status": result.status, "edges": measured,
             "end_time_s": result.end_time_s, "sumo_log": result.sumo_log,
             "vehicles": vehicles,
             # (timings: for bench/bench_penetration.py, never in a report, which would then
@@ -477,6 +482,9 @@ class CompareResult:
     interrupted: bool = False        # Ctrl-C: the runs below were not run
     runs_not_run: int = 0
     vehicles: list = field(default_factory=list)  # the configuration's EVs (--penetration)
+    #: every run's electric vehicles' energy per edge, summed over the runs (edge id ->
+    #: [battery J, distance m, traversals]): the report's map
+    edges: dict = field(default_factory=dict)
 
 
 def execute(p: Plan, store=None) -> CompareResult:
@@ -601,5 +609,14 @@ def collect(p: Plan, results: list) -> CompareResult:
         vehicles.extend(rows)
     vehicles.sort(key=lambda v: (v["demand"], v["penetration"], v["reroute_period_s"],
                                  order[v["strategy"]], v["replication"], v["vehicle"]))
+    edges: dict = {}
+    for r in results:
+        e = r.get("edges") or {"edge_id": []}
+        for k, eid in enumerate(e["edge_id"]):
+            acc = edges.setdefault(eid, [0.0, 0.0, 0])
+            acc[0] += float(e["battery_j"][k])
+            acc[1] += float(e["distance_m"][k])
+            acc[2] += int(e["traversals"][k])
     return CompareResult(p, trips, [r["routing"] for r in results],
-                         sum(r["status"] != "complete" for r in results), logs, vehicles=vehicles)
+                         sum(r["status"] != "complete" for r in results), logs, vehicles=vehicles,
+                         edges=edges)

@@ -308,7 +308,7 @@ class Connection:
 
 
 def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | None = None,
-          label: str | None = None) -> Connection:
+          label: str | None = None, program: str = "sumo") -> Connection:
     """Start SUMO with ``sumo_args`` (everything after the binary name).
 
     Parameters
@@ -321,12 +321,20 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
         Where SUMO's messages go; a temporary file by default.
     label : str, optional
         traci connection label (several traci simulations at once).
+    program : {"sumo", "sumo-gui"}
+        The binary: ``sumo-gui`` opens SUMO's window, over traci only (the wheel's
+        libsumo can drive its GUI too, but until its scenario has loaded, in a thread
+        of its own, the simulation expects no vehicles, and runs hung after their last
+        step three times in about 25 under Xvfb); :func:`gui_boundary` and the other
+        sumo-gui functions below work on it.
 
     Raises
     ------
     UserError
         When SUMO refuses to load, with SUMO's own message.
     """
+    if program != "sumo" and backend != "traci":
+        raise UserError(f"{program} runs over traci (backend 'traci'), not {backend}")
     api = _api(backend)
     proj_data_env()  # libsumo's libproj (and a traci child's) finds its proj.db
     if log_path is None:
@@ -334,7 +342,7 @@ def start(sumo_args: list[str], *, backend: str = "libsumo", log_path: Path | No
         os.close(fd)
         log_path = Path(name)
     log_path = Path(log_path)
-    cmd = [binary("sumo")] + list(sumo_args)
+    cmd = [binary(program)] + list(sumo_args)
     capture = None
     try:
         if backend == "libsumo":
@@ -750,3 +758,57 @@ def vehicle_ids(conn: Connection) -> set:
 
 def is_sumo_error(exc: BaseException) -> bool:
     return isinstance(exc, _error_types())
+
+
+# ------------------------------------------------------------------ sumo-gui (roadload run --gui)
+#: sumo-gui's first (only) view.
+GUI_VIEW = "View #0"
+
+
+def set_vehicle_parameter(conn: Connection, ids, key: str, values) -> None:
+    """Set the generic parameter ``key`` of vehicles (``vehicle.setParameter``), e.g.
+    for sumo-gui's colouring "by param (numerical)"; values are written with 4
+    decimals. A vehicle that left meanwhile is passed over."""
+    set_param = conn.api.vehicle.setParameter
+    for vid, value in zip(ids, values):
+        try:
+            set_param(vid, key, f"{value:.4f}")
+        except _error_types():
+            pass
+
+
+def vehicle_xy(conn: Connection, ids) -> np.ndarray:
+    """(n, 2) positions of vehicles in the network's coordinates. [m]"""
+    get = conn.api.vehicle.getPosition
+    return np.array([get(v) for v in ids], dtype=float).reshape(-1, 2)
+
+
+def gui_boundary(conn: Connection) -> tuple:
+    """The network area sumo-gui's view shows: (xmin, ymin, xmax, ymax). [m]"""
+    (x0, y0), (x1, y1) = conn.api.gui.getBoundary(GUI_VIEW)
+    return float(x0), float(y0), float(x1), float(y1)
+
+
+def show_in_gui(sumo_args: list[str], *, wait: bool = True):
+    """Open a sumo-gui of its own with ``sumo_args`` (no simulation through this
+    process; e.g. a network with ``--edgedata-files`` to colour by). Waits for it to
+    end when ``wait`` (the user closes the window, or ``--quit-on-end``), returning
+    its exit code; else returns the process."""
+    proj_data_env()
+    proc = subprocess.Popen([binary("sumo-gui")] + list(sumo_args), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    if not wait:
+        return proc
+    try:
+        _, err = proc.communicate()
+    except KeyboardInterrupt:
+        proc.terminate()
+        proc.wait()
+        return proc.returncode
+    if proc.returncode:
+        lines = [ln for ln in (err or "").splitlines()
+                 if ln.strip() and not ln.startswith("Fontconfig")]
+        errors = [ln for ln in lines if ln.startswith("Error")] or lines[-1:]
+        raise UserError(f"sumo-gui failed (exit code {proc.returncode})"
+                        + (f": {errors[0]}" if errors else ""))
+    return proc.returncode
