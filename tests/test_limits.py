@@ -348,13 +348,13 @@ def test_limits_off_is_the_run_of_before_and_enforce_without_limits_changes_noth
     bit to those of the default (off), in SUMO's own configuration (--sumo-compat)."""
     from numpy.testing import assert_array_equal
 
-    from roadload.physics.accounting import SUMO_ENERGY_1_28
+    from roadload.physics.constants import SUMO_COMPAT
     from roadload.sim.runner import RunOptions, run
     from sumo_builders import HILLTOWN_TEST
 
     books = {}
     for mode in ("off", "enforce"):
-        r = run(RunOptions(config=HILLTOWN_TEST, end_s=300.0, settings=SUMO_ENERGY_1_28,
+        r = run(RunOptions(config=HILLTOWN_TEST, end_s=300.0, settings=SUMO_COMPAT,
                            surfaces=False, progress=False, limits=mode))
         assert r.listener.keep_step_state is (mode == "enforce")
         books[mode] = (r.listener.vehicle_totals(), r.listener.edges.floats.copy(), r.info)
