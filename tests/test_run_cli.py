@@ -105,7 +105,7 @@ def test_ctrl_c_writes_a_partial_report(tmp_path, started_ignoring_sigint):
         stdout, stderr = p.communicate(timeout=60)
     finally:
         p.kill()
-    assert p.returncode == 130
+    assert p.returncode == 130, (p.returncode, stderr[-2000:])
     assert "PARTIAL" in stdout and "PARTIAL" in stderr
     summary = json.loads((out / "summary.json").read_text())
     assert summary["status"] == "partial" and summary["vehicles"] > 0

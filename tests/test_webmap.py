@@ -295,7 +295,7 @@ def test_energies_pooled_over_runs_are_sums_then_ratios():
                            "routing": {}, "edges": {"edge_id": ["a"], "battery_j": np.array([j]),
                                                     "distance_m": np.array([1000.0]),
                                                     "traversals": np.array([n])}}
-    plan = SimpleNamespace(tasks=[None, None])
+    plan = SimpleNamespace(tasks=[SimpleNamespace(shared=False)] * 2)  # (no --penetration)
     pooled = collect(plan, [run(1, 18000.0, 2), run(0, 36000.0, 4)]).edges
     table = webmap.measured_edges(pooled)
     assert table["edge_id"] == ["a"] and table["traversals"].tolist() == [6]

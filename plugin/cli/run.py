@@ -148,8 +148,7 @@ def main(options) -> int:
                        wind_from_deg=options.wind_from_deg, grade_source=options.grade_source,
                        surfaces=not (options.no_surfaces or options.sumo_compat),
                        trace=tuple(trace), exclude_vtypes=comma_list(options.exclude_vtypes),
-                       sumo_args=getattr(options, "sumo_args", ()), limits=options.limits,
-                       **(gui.run_options() if gui else {"backend": options.backend}))
+                       limits=options.limits, **_sumo_side(options, gui))
     # the report modules load on the other core while SUMO steps (pandas for the traces,
     # matplotlib for the figures); an error of the run waits for them too (no thread
     # left importing while the process exits)
@@ -172,6 +171,16 @@ def main(options) -> int:
         if gui:
             gui.close()
     return 0 if result.status == "complete" else 130
+
+
+def _sumo_side(options, gui) -> dict:
+    """RunOptions' backend, program, hooks and SUMO options: sumo-gui's (``--gui``) first,
+    then the user's after ``--``."""
+    user = tuple(getattr(options, "sumo_args", ()))
+    if gui is None:
+        return {"backend": options.backend, "sumo_args": user}
+    side = gui.run_options()
+    return {**side, "sumo_args": tuple(side["sumo_args"]) + user}
 
 
 class _Gui:

@@ -188,6 +188,14 @@ def _sigint_handled_by(handler):
         signal.signal(signal.SIGINT, previous)
 
 
+class _Noted(list):
+    """The SIGINTs noted; while :attr:`held` they only are noted, and the code that held
+    them raises KeyboardInterrupt after its critical part (a finished run's outcome and
+    its storing happen together or not at all)."""
+
+    held = False
+
+
 @contextlib.contextmanager
 def _sigint_noted():
     """While in it, a SIGINT raises KeyboardInterrupt as Python's own handler does, and
@@ -195,11 +203,12 @@ def _sigint_noted():
     garbage-collection callback (distributed has one), so a Ctrl-C that arrives there
     would otherwise be lost and the runs go on (seen once in CI). Outside the main
     thread the list stays empty."""
-    noted: list = []
+    noted = _Noted()
 
     def on_sigint(signum, frame):
         noted.append(signum)
-        raise KeyboardInterrupt
+        if not noted.held:
+            raise KeyboardInterrupt
 
     with _sigint_handled_by(on_sigint):
         yield noted
@@ -353,14 +362,18 @@ class Engine:
             for future in finished:
                 in_flight.discard(future)
                 outcome = self._outcome(future)
-                outcomes[outcome.index] = outcome
+                sigint.held = True  # a Ctrl-C now: after the outcome is kept and handed on
+                try:
+                    if on_result is not None:
+                        on_result(outcome)
+                    outcomes[outcome.index] = outcome
+                finally:
+                    sigint.held = False
                 for level, text in outcome.messages:
                     log.log(level, "run %s: %s", labels[outcome.index], text)
                 if not outcome.ok:
                     failed += 1
                     log.debug("run %s failed: %s", labels[outcome.index], outcome.error)
-                if on_result is not None:
-                    on_result(outcome)
                 progress.update(1)
                 if failed:
                     progress.set_postfix_str(f"{failed} failed", refresh=False)
