@@ -66,13 +66,16 @@ def _roadload(args, env=None, timeout=900):  # (a --gui run takes 15-90 s on a b
 @pytest.fixture(scope="module")
 def runs(display, tmp_path_factory):
     base = tmp_path_factory.mktemp("gui")
-    plain = _roadload(["run", "hilltown", "--end", END_S, "--backend", "traci",
-                       "--out", str(base / "plain")])
-    assert plain.returncode == 0, plain.stderr
-    with open(base / "plain" / "vehicles.csv", newline="") as f:
+    first = _roadload(["run", "hilltown", "--end", END_S, "--no-figures", "--out", str(base / "first")])
+    assert first.returncode == 0, first.stderr
+    with open(base / "first" / "vehicles.csv", newline="") as f:
         running = [r["vehicle_id"] for r in csv.DictReader(f)
                    if r["status"] == "running" and float(r["depart_s"]) < 250]
     traced = running[0]
+    # the run without --gui as a user runs it (libsumo), with the same vehicle traced
+    plain = _roadload(["run", "hilltown", "--end", END_S, "--out", str(base / "plain"),
+                       "--trace", traced])
+    assert plain.returncode == 0, plain.stderr
     env = dict(os.environ, DISPLAY=display)
     shots = base / "shots"
     with_gui = _roadload(["run", "hilltown", "--end", END_S, "--out", str(base / "gui"),

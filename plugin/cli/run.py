@@ -51,7 +51,7 @@ def add_arguments(parser) -> None:
     g.add_argument("--gui", action="store_true",
                    help="run in sumo-gui (over traci), vehicles coloured by the model, then "
                         "show the edges coloured by the measured energy (the reports are "
-                        "those of --backend traci)")
+                        "those of the run without --gui)")
     g.add_argument("--gui-color", choices=("power", "soc"), default="power",
                    help="colour vehicles by battery power [kW] or state of charge [%%]")
     g.add_argument("--gui-screenshots", default=None, metavar="DIR",
@@ -214,7 +214,11 @@ class _Gui:
         self.settings = gui.write_run_settings(self.dir / "run.settings.xml", scale, shot)
 
     def run_options(self) -> dict:
-        return {"program": "sumo-gui", "backend": "traci", "hooks": (self.colours,),
+        # traci, read value by value as libsumo is: the same lane tracking, so the same
+        # reports as the run without --gui, to the last bit (subscriptions read every
+        # lane every step, docs/plugin.md "traci and libsumo")
+        return {"program": "sumo-gui", "backend": "traci", "read_mode": "getters",
+                "hooks": (self.colours,),
                 "sumo_args": tuple(self.gui.gui_arguments(self.settings))}
 
     def finish(self, result, path: Path) -> None:

@@ -1,7 +1,7 @@
 """``roadload run --gui``: the run in sumo-gui, the model in the loop, then the edges.
 
-The same simulation as ``roadload run --backend traci`` (sumo-gui is a process of its
-own, driven over traci; the listener reads it as it reads sumo), with
+The same simulation as ``roadload run`` (sumo-gui is a process of its own, driven over
+traci; the listener reads it value by value, as it reads libsumo), with
 
 - every electric vehicle coloured by its battery power over the last step [kW] (or its
   state of charge [%], ``--gui-color soc``): :class:`VehicleColours`, a listener hook,
@@ -14,9 +14,9 @@ own, driven over traci; the listener reads it as it reads sumo), with
   (:func:`write_edge_settings`), so that the window shows what ``edges.csv`` holds.
 
 Nothing the model counts depends on the colouring (a vehicle parameter changes no
-motion): the reports are byte for byte those of the same run with ``--backend traci``
-and without ``--gui`` (``tests/test_gui.py``). (They differ from libsumo's in the 8th
-digit: the two backends' runs differ so, with or without a GUI.)
+motion) and the reads are libsumo's, getter by getter with the same lane tracking
+(``read_mode="getters"``): the reports are byte for byte those of the same run without
+``--gui`` (``tests/test_gui.py``).
 
 sumo-gui's settings select colour schemes by their place in its list; the places below
 are those of SUMO 1.28 (read back from the legend's title in sumo-gui 1.28's

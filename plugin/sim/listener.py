@@ -401,7 +401,7 @@ class RoadLoadListener(EnergyBook):
 
     def __init__(self, conn, lanes, vtype_params: Callable, *, hooks=(),
                  accel_source: str = "speed", lane_reads: str = "on-change",
-                 fused: bool = True, **kw):
+                 fused: bool = True, read_mode: str | None = None, **kw):
         from roadload.sim.adapter import StateReader  # the adapter owns every SUMO call
 
         super().__init__(lanes, vtype_params, conn.step_length_s(), **kw)
@@ -410,7 +410,7 @@ class RoadLoadListener(EnergyBook):
         self.conn = conn
         self.accel_source = accel_source
         self.reader = StateReader(conn, angle=self.windy, slope=self.sumo_slope,
-                                  accel=accel_source == "sumo")
+                                  accel=accel_source == "sumo", mode=read_mode)
         self.reader.bind_lanes(self._code_of)
         self.hooks = list(hooks)
         self._cs = _ComputeSet(kw.get("capacity", 256))

@@ -213,6 +213,8 @@ class RunOptions:
     accel_source: str = "speed"           # or "sumo": vehicle.getAcceleration
     exact_climb: bool | None = None       # grade energy m·g·Δz (None: unless SUMO's rule/slope)
     lane_reads: str = "on-change"         # or "always" (RoadLoadListener)
+    read_mode: str | None = None          # StateReader's: None (getters with libsumo,
+                                          # subscriptions with traci), "getters", ...
     compiled: bool = True                 # per-step work in roadload.physics.kernel (False: NumPy)
     surfaces: bool = True                 # per-edge rolling factor from the network
     trace: tuple = ()
@@ -315,6 +317,7 @@ def run(options: RunOptions) -> RunResult:
             grade_source=options.grade_source, rolling_factor=factors,
             trace=options.trace, hooks=hooks, accel_source=options.accel_source,
             exact_climb=options.exact_climb, lane_reads=options.lane_reads,
+            read_mode=options.read_mode,
             fused=options.compiled)
         end = conn.end_time_s()
         begin = conn.time_s()
