@@ -40,6 +40,13 @@ def run_cli(args, capsys):
     (["--jobs", "0"], "--jobs must be at least 1, got 0"),
     (["--demand", "light,rushhour"], "unknown demand level 'rushhour'"),
     (["--max-end", "400"], "--max-end (400 s) is before the end of the simulation (500 s)"),
+    (["--penetration", "0,1.5"], "--penetration must be a share in [0, 1], got 1.5"),
+    (["--penetration", "-0.1"], "--penetration must be a share in [0, 1], got -0.1"),
+    (["--penetration", "0,half"], "--penetration: 'half' is not a number"),
+    (["--penetration", "0.5", "--reroute-period", "60,-5"],
+     "--reroute-period must be a number of seconds >= 0, got -5"),
+    (["--reroute-period", "-1"], "--reroute-period must be a number of seconds >= 0, got -1"),
+    (["--od", "none"], "--od none without --penetration: there is nothing to route"),
 ])
 def test_bad_options_fail_with_one_line_before_anything_runs(tmp_path, capsys, args, needle):
     out = tmp_path / "report"

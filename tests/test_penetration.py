@@ -52,24 +52,7 @@ def _vtype_only_config(tmp_path: Path) -> Path:
 
 
 # ------------------------------------------------------------------ bad input
-@pytest.mark.parametrize("args, needle", [
-    (["--penetration", "0,1.5"], "--penetration must be a share in [0, 1], got 1.5"),
-    (["--penetration", "-0.1"], "--penetration must be a share in [0, 1], got -0.1"),
-    (["--penetration", "0,half"], "--penetration: 'half' is not a number"),
-    (["--penetration", "0.5", "--reroute-period", "60,-5"],
-     "--reroute-period must be a number of seconds >= 0, got -5"),
-    (["--reroute-period", "-1"], "--reroute-period must be a number of seconds >= 0, got -1"),
-    (["--od", "none"], "--od none without --penetration: there is nothing to route"),
-])
-def test_bad_penetration_input_fails_with_one_line_and_writes_nothing(tmp_path, capsys, args, needle):
-    out = tmp_path / "report"
-    code, _, err = run_cli(["compare", str(TEST_CFG), "--out", str(out), *args], capsys)
-    assert code == 2
-    assert needle in err
-    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
-    assert not out.exists()
-
-
+# (the options' own mistakes: tests/test_compare.py, test_bad_options_fail_with_one_line...)
 def test_a_configuration_without_ev_trips_is_refused(tmp_path, capsys):
     cfg = _vtype_only_config(tmp_path)
     out = tmp_path / "report"
