@@ -48,11 +48,12 @@ from pathlib import Path
 
 import numpy as np
 
-from roadload.compare.fleet import FLEET_PREFIX, STRATEGIES, FleetController, speed_kwargs
+from roadload.compare.fleet import FLEET_PREFIX, STRATEGIES, FleetController
 from roadload.compare.od import ODPair, od_file_for, read_od_pairs
 from roadload.compare.penetration import route_file_evs, threshold
 from roadload.errors import UserError
 from roadload.io.sumo_tools import check_sumo_options
+from roadload.io.vtypes import speed_kwargs
 from roadload.physics.battery import J_PER_WH
 
 log = logging.getLogger(__name__)
@@ -324,7 +325,6 @@ def case_label(level: str, penetration: float | None, period_s: float, multi: bo
 def _routable_trips(config: Path, files, levels, graph) -> tuple[dict, dict]:
     """Per demand level: (EV trip ids, EV flows) of its route files, and their vTypes;
     a level without any EV trip is an error."""
-    from roadload.routing import router as routing
     from roadload.sim.runner import VTypeCatalog
 
     trips, vtypes = {}, {}
@@ -338,7 +338,6 @@ def _routable_trips(config: Path, files, levels, graph) -> tuple[dict, dict]:
                             "of an electric vType)", where=", ".join(str(f) for f in rfiles) or str(config))
         for t in types:
             catalog(t)  # a broken electric vType fails here, before anything runs
-            routing.Router(graph, catalog.defs[t].attrs.get("vClass", "passenger"))
         trips[level] = (ids, flows)
         vtypes[level] = tuple(sorted(types))
     return trips, vtypes

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from roadload.io.vtypes import speed_kwargs  # noqa: F401  (compare's callers import it from here)
+from roadload.io.vtypes import speed_kwargs
 
 STRATEGIES = ("shortest", "fastest", "eco-static", "eco-dynamic")
 #: Prefix of the ids of the fleet vehicles (and of their routes).

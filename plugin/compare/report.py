@@ -393,11 +393,11 @@ def write_html(path: Path, title: str, settings: dict, summary, headline, routin
              *(["<h2>Map: energy per edge and the strategies' routes</h2>", map_section]
                if map_section else []),
              network_html,
-             "<h2>Figures</h2>" if not summary.empty else "",
-             "<p><img src='energy_vs_time.png' alt='energy against travel time'></p>" if not summary.empty else "",
-             "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>" if not summary.empty else "",
-             "<p><img src='routes_map.png' alt='routes over the network, coloured by elevation'></p>"
-             if not summary.empty else "",
+             *(["<h2>Figures</h2>",
+                "<p><img src='energy_vs_time.png' alt='energy against travel time'></p>",
+                "<p><img src='savings_by_od.png' alt='savings per OD pair'></p>",
+                "<p><img src='routes_map.png' alt='routes over the network, coloured by elevation'></p>"]
+               if not summary.empty else []),
              "<h2>Per OD pair</h2>", _table(summary, pair_cols) if not summary.empty else "<p>none</p>",
              *_routing_section(routing),
              "<h2>Tables</h2><ul>" + "".join(
@@ -441,7 +441,7 @@ def write_report(result, out_dir: Path) -> dict:
     """Write every report file for a :class:`roadload.compare.engine.CompareResult`; returns the summary dict."""
     from roadload.compare import network as whole
     from roadload.compare.statistics import completion_warnings, summarize, trips_frame
-    from roadload.io.net import road_graph
+    from roadload.io.net import read_net, road_graph
 
     out_dir = Path(out_dir)
     summary, headline, routing = summarize(result)
@@ -497,14 +497,15 @@ def write_report(result, out_dir: Path) -> dict:
             if not network.empty:
                 whole.figure_saving_vs_penetration(network, tmp / "saving_vs_penetration.png", COLORS,
                                                   _plt(), _save)
+        net = read_net(p.net_file)  # one read for the routes' figure and the map
         if not summary.empty:
             figure_energy_vs_time(summary, tmp / "energy_vs_time.png")
             figure_savings(summary, tmp / "savings_by_od.png")
-            graph = road_graph(p.net_file)
+            graph = road_graph(p.net_file, net=net)
             figure_routes(graph, _mode_routes(trips, p.pairs), [q.id for q in p.pairs], tmp / "routes_map.png")
         from roadload.io.webmap import compare_map
 
-        section = compare_map(p.net_file, result.edges, trips, p.pairs, COLORS)
+        section = compare_map(p.net_file, result.edges, trips, p.pairs, COLORS, net=net)
         write_html(tmp / "index.html", f"roadload compare: {p.config.name}", settings, summary,
                    headline, routing, notes, warnings,
                    whole.html_section(network) if network is not None else "",

@@ -496,14 +496,15 @@ def measured_edges(pooled: dict) -> dict:
                 "wh_per_km": np.where(d > 0, j / J_PER_WH / (d / 1000.0), np.nan)}
 
 
-def compare_map(net_file, pooled: dict, trips, pairs, colors: dict) -> str:
+def compare_map(net_file, pooled: dict, trips, pairs, colors: dict, *, net=None) -> str:
     """The map section of ``roadload compare``'s ``index.html``: the network coloured by
     the energy per km measured over all runs (every electric vehicle), and per OD pair
     and strategy the routes the fleet drove (up to :data:`MAX_ROUTES`, with their share
     of the trips), each pair and strategy a layer, with the origins and destinations.
 
     ``trips``: :func:`roadload.compare.statistics.trips_frame`; ``pairs``: the
-    :class:`roadload.compare.od.ODPair` list; ``colors``: strategy -> colour.
+    :class:`roadload.compare.od.ODPair` list; ``colors``: strategy -> colour; ``net``:
+    the network as :func:`roadload.io.net.read_net` read it (read here if not given).
     """
     from roadload.io.net import read_net
 
@@ -522,6 +523,7 @@ def compare_map(net_file, pooled: dict, trips, pairs, colors: dict) -> str:
                                         f"{count} of {len(sub)} trips ({share:.0f} %), "
                                         f"{len(edges)} edges"})
     ods = [{"id": p.id, "from_edge": p.from_edge, "to_edge": p.to_edge} for p in pairs]
-    data = map_data(edge_geometry(read_net(net_file)), measured_edges(pooled), routes=routes,
+    data = map_data(edge_geometry(net if net is not None else read_net(net_file)),
+                    measured_edges(pooled), routes=routes,
                     ods=ods, energy_title="battery energy per km, all runs")
     return head_html() + map_html(data)
