@@ -69,9 +69,9 @@ def effect(args) -> None:
         trip = out / f"tripinfo-{mode}.xml"
         compat = {}
         if args.sumo_compat:  # SUMO's own road load and slope: sumo_nan_steps are SUMO's
-            from roadload.physics.accounting import SUMO_ENERGY_1_28
+            from roadload.physics.constants import SUMO_COMPAT
 
-            compat = dict(settings=SUMO_ENERGY_1_28, surfaces=False, grade_source="sumo")
+            compat = dict(settings=SUMO_COMPAT, surfaces=False, grade_source="sumo")
         opts = RunOptions(config=args.config, end_s=args.end, limits=mode, **compat,
                           sumo_args=("--device.battery.probability", "1",
                                      "--tripinfo-output", str(trip),

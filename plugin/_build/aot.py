@@ -39,7 +39,7 @@ from pathlib import Path
 
 # The loops' signatures and the module's name are the run-time loader's too (it checks
 # every call's arrays against them): they live in roadload.sim.loops, which this imports.
-from roadload.sim.loops import MODULE, SIGNATURES  # noqa: E402,F401
+from roadload.sim.loops import MODULE, SIGNATURES
 
 
 def build(path) -> Path:

@@ -20,7 +20,8 @@ from pathlib import Path
 
 from roadload.errors import UserError
 from roadload.io.outputs import check_destination
-from roadload.cli.run import comma_list, add_model_arguments, print_summary, settings_from_options
+from roadload.cli.run import comma_list, add_model_arguments, print_summary
+from roadload.settings import settings_from_options
 
 log = logging.getLogger(__name__)
 
