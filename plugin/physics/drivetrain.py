@@ -567,13 +567,10 @@ def sumo_traction(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radi
     function for its loop (HelpersMMPEVEM.cpp calcPowerConsumption, lines 83-99).
 
     [m/s], [m/s²], [-], [-], [s], [kg], [m], [kg·m²], [-], [-], [m²] -> (F [N], v̄ [m/s])."""
-    e_i = 1.0 + moment_of_inertia_kgm2 / (mass_kg * wheel_radius_m * wheel_radius_m)
-    v_mean = v_end - 0.5 * a_step * dt_s
-    rolling = (mass_kg * GRAVITY_MPS2 * cos_alpha * roll_coefficient) * (
-        1.0 * (np.abs(v_mean) > EPS))
-    force = (mass_kg * a_step * e_i + mass_kg * GRAVITY_MPS2 * sin_alpha + rolling
-             + 0.5 * drag_coefficient * front_area_m2 * RHO_AIR_KGPM3 * v_mean * v_mean)
-    return force, v_mean
+    inertia, grade, rolling, drag, v_mean = sumo_traction_parts(
+        v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radius_m,
+        moment_of_inertia_kgm2, roll_coefficient, drag_coefficient, front_area_m2)
+    return inertia + grade + rolling + drag, v_mean
 
 
 def sumo_traction_parts(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, wheel_radius_m,
@@ -582,8 +579,8 @@ def sumo_traction_parts(v_end, a_step, sin_alpha, cos_alpha, dt_s, mass_kg, whee
     """:func:`sumo_traction`'s force in its parts, for the report's split of the wheel
     energy (the parts times v̄·Δt add up to F·v̄·Δt, the wheel energy the drivetrain is
     fed): inertia m·a·e_i, grade m·g·sin α, rolling m·g·cos α·c_rr (0 at a mean speed
-    ≤ 1e-6) and drag ½ρ c_d A v̄², with the same operations, so that
-    ((inertia + grade) + rolling) + drag is :func:`sumo_traction`'s F bit for bit.
+    ≤ 1e-6) and drag ½ρ c_d A v̄²; :func:`sumo_traction`'s F is
+    ((inertia + grade) + rolling) + drag.
     Scalars or arrays alike (compiled by :mod:`roadload.physics.kernel`).
 
     [m/s], [m/s²], [-], [-], [s], [kg], [m], [kg·m²], [-], [-], [m²]

@@ -114,10 +114,9 @@ def within_limits(accel_mps2, speed_mps, sin_grade, cos_grade, dt_s, mass_kg,
     (F ≤ F_max and F·v̄ ≤ P_max, module notes); the other parameters as for
     :func:`max_acceleration`. [bool]"""
     m = np.asarray(mass_kg, float) * g_mps2
-    f, p = _demand(np.asarray(accel_mps2, float), np.asarray(speed_mps, float),
-                   0.5 * float(dt_s), inertial_mass_kg, m * sin_grade,
-                   m * roll_coefficient * cos_grade, half_rho_cda, exact_climb)
-    return (f <= max_force_n) & (p <= max_power_w)
+    return _ok(np.asarray(accel_mps2, float), np.asarray(speed_mps, float), 0.5 * float(dt_s),
+               inertial_mass_kg, m * sin_grade, m * roll_coefficient * cos_grade, half_rho_cda,
+               max_force_n, max_power_w, exact_climb)
 
 
 def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_mass_kg,
