@@ -267,7 +267,12 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
     vehicles = reports.vehicle_table(meta, totals, book.edge_ids, end_time_s,
                                      book.mmpevem_vtypes)
     edges = reports.edge_table(book.edges, book.edge_ids)
-    routing = edgedata_routing(book, meta, extra.get("net_file"))
+    net = None  # the network, read once for edgedata's routing_wh and the map
+    if extra.get("net_file") or index_net is not None:
+        from roadload.io.net import read_net
+
+        net = read_net(index_net if index_net is not None else extra["net_file"])
+    routing = edgedata_routing(book, meta, extra.get("net_file"), net=net)
     if routing is not None:
         extra["edgedata"] = routing.summary()
     traces = reports.trace_frame(book.traces()) if book.trace_ids else None
@@ -280,8 +285,6 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
             info["figures"] = figures.figure_numbers(traces, fig_vehicle)
         else:
             log.warning("vehicle '%s' was never driven: no figures", fig_vehicle)
-    if index_net is not None:  # index.html with the map of the network (roadload.io.webmap)
-        writer = _with_index(writer, index_net, edges, lambda: summary)
     summary = reports.summarise(
         vehicles, status=status, skipped=book.skipped, depletions=book.depletions,
         end_time_s=end_time_s, **extra, step_length_s=book.dt_s,
@@ -296,14 +299,17 @@ def write_book_reports(book, out, *, status, end_time_s, fig_vehicle=None, text_
         from roadload.physics.drivetrain import road_load_summary
 
         summary["drivetrain"].update(road_load_summary(s))
+    if index_net is not None:  # index.html with the map of the network (roadload.io.webmap)
+        writer = _with_index(writer, net, edges, summary)
     return reports.write_reports(out, vehicles=vehicles, edges=edges, summary=summary,
                                  traces=traces, begin_s=0.0, end_s=end_time_s + book.dt_s,
                                  text_files=text_files, figure_writer=writer, routing=routing)
 
 
-def edgedata_routing(book, meta, net_file):
+def edgedata_routing(book, meta, net_file, net=None):
     """``routing_wh`` of edgedata.xml (:mod:`roadload.io.edgedata`) for the vType with
-    the most vehicles; None without vehicles or network."""
+    the most vehicles; None without vehicles or network (``net``: the network as
+    :func:`roadload.io.net.read_net` read it, else read here)."""
     from roadload.io import edgedata
     from roadload.io.net import road_graph
 
@@ -312,20 +318,20 @@ def edgedata_routing(book, meta, net_file):
         return None
     (params, _), attrs = book.vtype(vtype)
     return edgedata.routing_weights(
-        road_graph(net_file), vtype, params, attrs, edge_ids=book.edge_ids, edges=book.edges,
+        road_graph(net_file, net=net), vtype, params, attrs, edge_ids=book.edge_ids,
+        edges=book.edges,
         settings=book.settings, wind_speed_mps=book.wind_speed_mps,
         wind_from_deg=book.wind_from_deg)
 
 
-def _with_index(figure_writer, net_file, edges, summary):
-    """A figure writer that also writes ``index.html`` (after the figures, which it shows);
-    ``summary()`` gives the summary, which exists by the time the writer is called."""
+def _with_index(figure_writer, net, edges, summary):
+    """A figure writer that also writes ``index.html`` (after the figures, which it
+    shows), with the map of ``net`` (:func:`roadload.io.net.read_net`'s)."""
     def write(directory):
         from roadload.io import webmap
 
         paths = list(figure_writer(directory)) if figure_writer is not None else []
-        return paths + [webmap.run_index(directory / "index.html", net_file, edges,
-                                         summary(), paths)]
+        return paths + [webmap.run_index(directory / "index.html", net, edges, summary, paths)]
     return write
 
 

@@ -440,14 +440,13 @@ def page(title: str, body: str) -> str:
 
 
 # ------------------------------------------------------------------ roadload run's page
-def run_index(path, net_file, edges: dict, summary: dict, figures=()) -> "Path":
+def run_index(path, net, edges: dict, summary: dict, figures=()) -> "Path":
     """``index.html`` of a ``roadload run`` report: the headline numbers, the map of
-    the measured energy per edge (``edges``: the report's edge table), the figures."""
+    the measured energy per edge (``edges``: the report's edge table; ``net``: the
+    network as :func:`roadload.io.net.read_net` read it), the figures."""
     from pathlib import Path
 
-    from roadload.io.net import read_net
-
-    data = map_data(edge_geometry(read_net(net_file)), edges)
+    data = map_data(edge_geometry(net), edges)
     wpk = summary.get("wh_per_km_fleet")
     rows = [("electric vehicles", summary.get("vehicles")),
             ("arrived / still running", f"{summary.get('arrived')} / {summary.get('running')}"),
