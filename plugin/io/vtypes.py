@@ -36,6 +36,7 @@ documentation pages ``Models/Electric`` and ``Models/MMPEVEM``):
 
 from __future__ import annotations
 
+import functools
 import gzip
 import logging
 import math
@@ -959,6 +960,7 @@ def _suggestion(key: str, known) -> str:
     return f" (did you mean '{close[0]}'?)" if close else ""
 
 
+@functools.cache
 def model_param_keys() -> frozenset:
     """The parameter keys SUMO's Energy and MMPEVEM models, its battery device (by their
     old names) and this package read (:data:`PARAMETERS`, :data:`SUMO_ENERGY_PARAMS`,
@@ -1015,6 +1017,10 @@ def check_param_key(key: str) -> None:
                         f"or of roadload (did you mean '{best}'?); SUMO would ignore it")
 
 
+#: Every vType attribute of SUMO 1.28 (its own list and the schema's).
+ALL_VTYPE_ATTRIBUTES = SUMO_VTYPE_ATTRIBUTES | SUMO_SCHEMA_VTYPE_ATTRIBUTES
+
+
 def vtype_key_kind(key: str) -> str:
     """Where a vType key goes: ``"attr"``, ``"param"``; :class:`UserError` if unknown.
 
@@ -1023,29 +1029,25 @@ def vtype_key_kind(key: str) -> str:
     (:data:`SUMO_ENERGY_PARAMS`), SUMO's device parameters (``device.*``, ``has.*``) and
     the ``roadload.`` keys.
     """
-    if key in SUMO_VTYPE_ATTRIBUTES or key in SUMO_SCHEMA_VTYPE_ATTRIBUTES:
+    if key in ALL_VTYPE_ATTRIBUTES:
         return "attr"
     if key.startswith((PREFIX, *SUMO_PARAM_PREFIXES)):
         check_param_key(key)
         return "param"
     if key in model_param_keys():
         return "param"
-    import difflib
-
-    known = sorted(SUMO_VTYPE_ATTRIBUTES | SUMO_SCHEMA_VTYPE_ATTRIBUTES | model_param_keys())
-    close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
     raise UserError(f"'{key}' is not a SUMO vType attribute, a parameter of SUMO's Energy "
                     "or MMPEVEM model, a device.* parameter or a roadload. parameter"
-                    + (f" (did you mean '{close[0]}'?)" if close else ""))
+                    + _suggestion(key, ALL_VTYPE_ATTRIBUTES | model_param_keys()))
 
 
 def check_attribute_key(key: str) -> None:
     """Refuse a ``<vType>`` attribute that SUMO does not have (SUMO 1.28 ignores it
     without a word: checked with ``masss="1700"``); the known ones are
     :data:`SUMO_VTYPE_ATTRIBUTES` and :data:`SUMO_SCHEMA_VTYPE_ATTRIBUTES`."""
-    known = SUMO_VTYPE_ATTRIBUTES | SUMO_SCHEMA_VTYPE_ATTRIBUTES
-    if key != "id" and key not in known:
-        raise UserError(f"'{key}' is not a vType attribute of SUMO 1.28" + _suggestion(key, known))
+    if key != "id" and key not in ALL_VTYPE_ATTRIBUTES:
+        raise UserError(f"'{key}' is not a vType attribute of SUMO 1.28"
+                        + _suggestion(key, ALL_VTYPE_ATTRIBUTES))
 
 
 def _energy_keys() -> frozenset:
