@@ -63,19 +63,30 @@ def proj_data_env(env: dict | None = None) -> dict:
     return env
 
 
+def sumo_messages_in(text: str) -> tuple[list[str], list[str]]:
+    """SUMO's error and warning messages in ``text`` (its log or its stderr), each on one
+    line with its continuation lines (indented). ([errors], [warnings])"""
+    errors, warnings = [], []
+    last = None
+    for line in text.splitlines():
+        if line.startswith("Error:"):
+            errors.append(line[len("Error:"):].strip())
+            last = errors
+        elif line.startswith("Warning:"):
+            warnings.append(line[len("Warning:"):].strip())
+            last = warnings
+        elif last is not None and line.strip() and line[:1].isspace():
+            last[-1] = f"{last[-1]} {line.strip()}"  # SUMO's continuation line
+        else:
+            last = None
+    return errors, warnings
+
+
 def _first_error(text: str) -> str:
     """SUMO's first error message of ``text`` (stderr) on one line, with its continuation
     lines; SUMO's closing "Could not parse ..." and "Quitting" lines left out."""
-    lines = text.splitlines()
-    for i, line in enumerate(lines):
-        if line.startswith("Error:"):
-            parts = [line[len("Error:"):].strip()]
-            for more in lines[i + 1:]:
-                if not more[:1].isspace() or not more.strip():
-                    break
-                parts.append(more.strip())
-            return " ".join(parts)
-    return " ".join(text.split()) or "(no message)"
+    errors, _ = sumo_messages_in(text)
+    return errors[0] if errors else " ".join(text.split()) or "(no message)"
 
 
 #: SUMO options that every command sets itself (see :func:`check_sumo_options`).

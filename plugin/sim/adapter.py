@@ -67,7 +67,7 @@ from typing import NamedTuple
 import numpy as np
 
 from roadload.errors import UserError
-from roadload.io.sumo_tools import binary, proj_data_env
+from roadload.io.sumo_tools import binary, proj_data_env, sumo_messages_in
 
 log = logging.getLogger(__name__)
 
@@ -140,20 +140,7 @@ def sumo_messages(log_path: Path | None) -> tuple[list[str], list[str]]:
     """SUMO's error and warning lines from its log. ([errors], [warnings])"""
     if log_path is None or not Path(log_path).is_file():
         return [], []
-    errors, warnings = [], []
-    last = None
-    for line in Path(log_path).read_text(errors="replace").splitlines():
-        if line.startswith("Error:"):
-            errors.append(line[len("Error:"):].strip())
-            last = errors
-        elif line.startswith("Warning:"):
-            warnings.append(line[len("Warning:"):].strip())
-            last = warnings
-        elif last is not None and line.strip() and line[:1].isspace():
-            last[-1] = f"{last[-1]} {line.strip()}"  # SUMO's continuation line
-        else:
-            last = None
-    return errors, warnings
+    return sumo_messages_in(Path(log_path).read_text(errors="replace"))
 
 
 class Connection:
