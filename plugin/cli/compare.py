@@ -118,8 +118,8 @@ def main(options) -> int:
     opts = options_from(options)
     p = plan(opts)
     log.info("%d simulations (%d %s x %d replication(s) x %d strategies%s), %d at a time",
-             len(p.tasks), len(p.demands), "case(s)" if opts.penetrations is not None or
-             opts.reroute_periods_s != (0.0,) else "demand level(s)", opts.replications,
+             len(p.tasks), len(p.demands), "case(s)" if p.multi else "demand level(s)",
+             opts.replications,
              len(opts.strategies), "; p = 0 once per replication" if any(t.shared for t in p.tasks)
              else "", opts.jobs)
     result = execute(p, store=out)

@@ -156,6 +156,7 @@ class Plan:
     tasks: list
     cases: list = field(default_factory=list)  # (label, level, penetration, reroute period)
     routed_trips: dict = field(default_factory=dict)  # level -> EV trips that can be routed
+    multi: bool = False              # cases beyond the demand levels (penetration, rerouting)
 
 
 def plan(options: CompareOptions) -> Plan:
@@ -295,7 +296,7 @@ def plan(options: CompareOptions) -> Plan:
                          options.adaptation_steps)
     return Plan(options, config, files.net_file, pairs,
                 tuple(c[0] for c in cases) if multi else levels, tasks, cases,
-                {level: len(ids) + flows for level, (ids, flows) in routable.items()})
+                {level: len(ids) + flows for level, (ids, flows) in routable.items()}, multi)
 
 
 def _own_sumo_options(options: CompareOptions) -> dict:

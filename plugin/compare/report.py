@@ -466,7 +466,7 @@ def write_report(result, out_dir: Path) -> dict:
         "runs that did not complete": result.partial_runs,
         "drivetrain limits": getattr(opts, "limits", "off"),
     }
-    if opts.penetrations is not None or tuple(opts.reroute_periods_s) != (0.0,):
+    if p.multi:
         settings["OD fleet"] = "yes" if p.pairs else "none"
         settings["penetration"] = ("none" if opts.penetrations is None else
                                    ",".join(f"{x:g}" for x in opts.penetrations)
