@@ -160,3 +160,18 @@ def test_the_scale_interpolates_between_its_entries():
     # hand-worked: half-way between 0 kW (210,210,210) and 10 kW (254,224,144)
     assert gui.POWER.rgb(5.0) == (232, 217, 177)
     assert gui.POWER.rgb(-1000.0) == (49, 54, 149) and gui.POWER.rgb(1000.0) == (165, 0, 38)
+
+
+def test_a_snapshot_counts_once_complete_and_of_a_laid_out_view(tmp_path):
+    # the end view is closed at the first snapshot that is a whole PNG of a window with
+    # its size (sumo-gui can save a 1×1 black image before its window is laid out)
+    from roadload.sim import adapter
+
+    PIL.new("RGB", (1, 1)).save(tmp_path / "tiny.png")
+    PIL.new("RGB", (640, 400), (10, 20, 30)).save(tmp_path / "view.png")
+    whole = (tmp_path / "view.png").read_bytes()
+    (tmp_path / "part.png").write_bytes(whole[: len(whole) // 2])
+    assert adapter._png_drawn(tmp_path / "view.png") is True
+    assert adapter._png_drawn(tmp_path / "tiny.png") is False
+    assert adapter._png_drawn(tmp_path / "part.png") is None
+    assert adapter._png_drawn(tmp_path / "none.png") is None

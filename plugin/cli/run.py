@@ -229,15 +229,13 @@ class _Gui:
         with open(path / "edges.csv", newline="") as f:
             wpk = [float(r["wh_per_km"]) for r in csv.DictReader(f) if r["wh_per_km"]]
         shot = self.shots / "edges.png" if self.shots is not None else None
-        settings = self.gui.write_edge_settings(self.dir / "edges.settings.xml",
-                                                {"wh_per_km": wpk}, snapshot=shot)
         if shot is None:
             print("roadload: sumo-gui shows the energy per edge of edgedata.xml; close "
                   "its window to finish", file=sys.stderr)
         elif not self.colours.shot_taken:
             log.warning("the run ended before the time of the vehicles' screenshot")
-        self.gui.show_edges(result.files.net_file, path / "edgedata.xml", settings,
-                            quit_at_once=shot is not None)
+        self.gui.show_edges(result.files.net_file, path / "edgedata.xml", {"wh_per_km": wpk},
+                            self.dir, snapshot=shot)
 
     def close(self) -> None:
         import shutil

@@ -60,6 +60,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 from itertools import repeat
 from pathlib import Path
 from typing import NamedTuple
@@ -776,26 +777,85 @@ def gui_boundary(conn: Connection) -> tuple:
     return float(x0), float(y0), float(x1), float(y1)
 
 
-def show_in_gui(sumo_args: list[str], *, wait: bool = True):
-    """Open a sumo-gui of its own with ``sumo_args`` (no simulation through this
-    process; e.g. a network with ``--edgedata-files`` to colour by). Waits for it to
-    end when ``wait`` (the user closes the window, or ``--quit-on-end``), returning
-    its exit code; else returns the process."""
-    proj_data_env()
-    proc = subprocess.Popen([binary("sumo-gui")] + list(sumo_args), stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True)
-    if not wait:
-        return proc
+#: The last chunk of a complete PNG file (its IEND chunk with its CRC).
+_PNG_END = b"IEND\xaeB`\x82"
+
+
+def _png_drawn(path: Path) -> bool | None:
+    """Whether ``path`` is a complete PNG of a laid-out view (both sides above 16 px);
+    None while it is not there or not complete."""
     try:
-        _, err = proc.communicate()
-    except KeyboardInterrupt:
-        proc.terminate()
-        proc.wait()
-        return proc.returncode
-    if proc.returncode:
+        with open(path, "rb") as f:
+            head = f.read(24)
+            f.seek(-len(_PNG_END), os.SEEK_END)
+            if f.read() != _PNG_END:
+                return None
+    except OSError:  # not there yet, or shorter than the chunk
+        return None
+    width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+    return width > 16 and height > 16
+
+
+def show_in_gui(sumo_args: list[str], *, until_png=None, timeout_s: float = 600.0):
+    """Open a sumo-gui of its own with ``sumo_args`` (no simulation through this
+    process; e.g. a network with ``--edgedata-files`` to colour by) and wait for it to
+    end (the user closes the window, or ``--quit-on-end``); its exit code.
+
+    ``until_png``: the PNG files of the snapshots its settings file asks for, in the
+    order of their times; sumo-gui is closed (SIGTERM) at the first that is complete
+    and shows a laid-out view, within ``timeout_s``, and that file is returned. (Not
+    ``--quit-on-end``: sumo-gui 1.28 under Xvfb crashed in its simulation thread while
+    quitting, after the snapshot was written, in 5 of 30 runs on a loaded host.)"""
+    proj_data_env()
+    pngs = [Path(p) for p in until_png or ()]
+    for png in pngs:
+        png.unlink(missing_ok=True)  # (an old one would close it at once)
+    with tempfile.TemporaryFile("w+") as err:  # (a file: no pipe to fill while polling)
+        proc = subprocess.Popen([binary("sumo-gui")] + list(sumo_args),
+                                stdout=subprocess.DEVNULL, stderr=err, text=True)
+        try:
+            if pngs:
+                shot = _close_at_png(proc, pngs, timeout_s)
+                if shot is not None:
+                    return shot
+            proc.wait()
+        except KeyboardInterrupt:
+            proc.terminate()
+            proc.wait()
+            return proc.returncode
+        err.seek(0)
+        _raise_for_gui(proc.returncode, err.read())
+    if pngs:
+        raise UserError(f"sumo-gui ended without saving a snapshot of its view ({pngs[0]}, ...)")
+    return proc.returncode
+
+
+def _close_at_png(proc, pngs: list, timeout_s: float):
+    """Wait for the first of ``pngs`` that shows a laid-out view, then close sumo-gui
+    and return it; None where sumo-gui ended first."""
+    deadline = time.monotonic() + timeout_s
+    left = list(pngs)
+    while proc.poll() is None:
+        while left and (drawn := _png_drawn(left[0])) is not None:
+            shot = left.pop(0)
+            if drawn:
+                proc.terminate()
+                proc.wait()
+                return shot
+        if not left or time.monotonic() > deadline:
+            proc.kill()
+            proc.wait()
+            raise UserError(f"sumo-gui did not save a snapshot of its view ({pngs[0]}, ...) "
+                            + ("in a laid-out window" if not left else
+                               f"within {timeout_s:.0f} s"))
+        time.sleep(0.05)
+    return None
+
+
+def _raise_for_gui(returncode: int, err: str | None) -> None:
+    if returncode:
         lines = [ln for ln in (err or "").splitlines()
                  if ln.strip() and not ln.startswith("Fontconfig")]
         errors = [ln for ln in lines if ln.startswith("Error")] or lines[-1:]
-        raise UserError(f"sumo-gui failed (exit code {proc.returncode})"
+        raise UserError(f"sumo-gui failed (exit code {returncode})"
                         + (f": {errors[0]}" if errors else ""))
-    return proc.returncode

@@ -28,6 +28,7 @@ from __future__ import annotations
 import json
 import logging
 import math
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
@@ -116,11 +117,12 @@ def edge_entries(edges: dict) -> tuple:
                  for v, c in zip(values, pal))
 
 
-def write_edge_settings(path: Path, edges: dict, snapshot: Path | None = None) -> Path:
+def write_edge_settings(path: Path, edges: dict, snapshots=()) -> Path:
     """sumo-gui settings for the end view: lanes coloured by the loaded edgeData's
-    ``wh_per_km`` (missing data light grey), with the edge colour legend; a snapshot of
-    the view at time 0 into ``snapshot`` when given."""
-    shot = f'  <snapshot file={quoteattr(str(snapshot))} time="0"/>\n' if snapshot else ""
+    ``wh_per_km`` (missing data light grey), with the edge colour legend;
+    ``snapshots``: (file, time [s]) pairs, sumo-gui saves its view into each file then."""
+    shots = "".join(f'  <snapshot file={quoteattr(str(f))} time="{t:.3f}"/>\n'
+                    for f, t in snapshots)
     path.write_text(
         '<viewsettings>\n  <scheme name="roadload energy per edge">\n'
         f'    <edges laneEdgeMode="{LANE_MODE_BY_EDGEDATA}" edgeData="wh_per_km" '
@@ -129,8 +131,35 @@ def write_edge_settings(path: Path, edges: dict, snapshot: Path | None = None) -
         '        <entry color="215,215,215" name="missing data"/>\n'
         f"{_entries(edge_entries(edges))}      </colorScheme>\n    </edges>\n"
         '    <legend showSizeLegend="1" showColorLegend="1" showVehicleColorLegend="0"/>\n'
-        f"  </scheme>\n{shot}</viewsettings>\n", encoding="utf-8")
+        f"  </scheme>\n{shots}</viewsettings>\n", encoding="utf-8")
     return path
+
+
+#: The end view's snapshot is tried at sumo-gui's steps 0, 1, ... (``--delay`` apart), and
+#: the first drawn in a window that has its size is kept: sumo-gui can draw its first
+#: step before its window is laid out (a 1×1 black image, seen on a loaded host).
+SNAPSHOT_TRIES = 60
+SNAPSHOT_DELAY_MS = 250
+
+
+def show_edges(net_file, edgedata: Path, edges: dict, work_dir: Path, *,
+               snapshot: Path | None = None, window=(1280, 800)) -> None:
+    """The end view: a sumo-gui with the network and the run's edgeData, coloured by
+    energy per km (:func:`write_edge_settings`, into ``work_dir``); waits until its
+    window is closed. With ``snapshot`` (a PNG), until that view is saved there, then
+    closes it."""
+    tries = [(Path(work_dir) / f"edges.{k}.png", float(k)) for k in range(SNAPSHOT_TRIES)]
+    settings = write_edge_settings(Path(work_dir) / "edges.settings.xml", edges,
+                                   tries if snapshot is not None else ())
+    args = ["-n", str(net_file), "--edgedata-files", str(edgedata), "--gui-settings-file",
+            str(settings), "--window-size", f"{window[0]},{window[1]}", "--no-step-log"]
+    if snapshot is None:
+        adapter.show_in_gui(args)
+        return
+    args += ["--start", "--end", str(SNAPSHOT_TRIES), "--delay", str(SNAPSHOT_DELAY_MS)]
+    shot = adapter.show_in_gui(args, until_png=[f for f, _ in tries])
+    Path(snapshot).parent.mkdir(parents=True, exist_ok=True)
+    shutil.move(shot, snapshot)
 
 
 class VehicleColours:
@@ -225,15 +254,3 @@ def gui_arguments(settings: Path, *, window=(1280, 800)) -> list:
     and the edge view follow), the settings file, the window size."""
     return ["--start", "--quit-on-end", "--gui-settings-file", str(settings),
             "--window-size", f"{window[0]},{window[1]}"]
-
-
-def show_edges(net_file, edgedata: Path, settings: Path, *, quit_at_once: bool,
-               window=(1280, 800)) -> None:
-    """The end view: a sumo-gui with the network and the run's edgeData, coloured by
-    energy per km; waits until its window is closed (or, with ``quit_at_once``, until
-    it has drawn its snapshot and quit)."""
-    args = ["-n", str(net_file), "--edgedata-files", str(edgedata), "--gui-settings-file",
-            str(settings), "--window-size", f"{window[0]},{window[1]}", "--no-step-log"]
-    if quit_at_once:
-        args += ["--start", "--quit-on-end", "--end", "1"]
-    adapter.show_in_gui(args)
