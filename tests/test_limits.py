@@ -416,3 +416,78 @@ def test_compare_passes_the_mode_to_its_runs_and_reports_it(tmp_path):
     assert doc["settings"]["drivetrain limits"] == "enforce"
     trips = (out / "trips.csv").read_text().splitlines()
     assert len(trips) == 1 + 8  # hilltown_test's two OD pairs, four departures each
+
+
+def test_the_limiters_loop_compiled_and_uncompiled_and_against_the_lane_index(tmp_path):
+    """roadload.sim.loops.drivetrain_caps, the limiter's step: compiled (ahead of time or
+    numba's) and as plain Python the same to the last bit; each vehicle it caps gets
+    max_acceleration on the steepest of the lane index's grades (LaneIndex.lookup, the
+    NumPy lookup) under its back, its front and its front at the end of the step, and
+    each vehicle it leaves can take the vType's accel on its lane's steepest grade."""
+    from roadload.io.net import lane_index
+    from roadload.physics import tables
+    from roadload.sim import loops
+    from sumo_builders import build_net
+
+    lanes = lane_index(build_net(tmp_path))
+    n_lanes = len(lanes.lane_ids)
+    zeros = np.zeros(n_lanes, np.int64)
+    road = (tables.lane_rows(lanes, zeros, zeros), tables.piece_rows(lanes))
+    start = np.asarray(lanes.lane_start)
+    has = start[1:] > start[:-1]
+    steep = np.zeros(n_lanes)
+    steep[has] = np.maximum.reduceat(np.asarray(lanes.sin_grade), start[:-1][has])
+    steep = np.append(steep, steep.max())
+    length = np.append(np.asarray(lanes.lane_length_m, float), np.inf)
+    after = np.append(np.full(n_lanes, 0.02), steep.max())  # (all known)
+    factor = np.ones(n_lanes + 1)
+    f_max, p_max = limits.drivetrain_limits(_id3().drivetrain, _id3().wheel_radius_m)
+    id3 = _id3()
+    #      has  f_max  p_max  mass       m_i                       c_rr  k     accel len
+    types = np.array([[0.0, np.inf, np.inf, 1500.0, 1550.0, 0.01, 0.4, 2.6, 4.5],
+                      [1.0, f_max, p_max, id3.mass_kg, id3.mass_kg + id3.rotating_mass_kg,
+                       id3.roll_coefficient, 0.35, 2.6, 4.3],
+                      [1.0, 2500.0, 30e3, 1800.0, 1850.0, 0.012, 0.45, 3.0, 4.6]])
+    rng = np.random.default_rng(5)
+    n = 400
+    vtype = rng.integers(0, 3, n).astype(np.int64)
+    code = rng.integers(-1, n_lanes, n).astype(np.int64)
+    pos = rng.uniform(0.0, 1.0, n) * np.where(code >= 0, length[code], 50.0)
+    speed = rng.uniform(0.0, 25.0, n)
+    dt, g = 1.0, 9.81
+    results = []
+    for fns in (loops.load(), loops.PLAIN):
+        for climb in (False, True):
+            out = (np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64))
+            k, unknown = fns.drivetrain_caps(vtype, speed, code, pos, True, types, steep, factor,
+                                             length, after, *road, dt, g, climb, *out)
+            assert unknown == 0
+            results.append((climb, out[0][:k].copy(), out[1][:k].copy()))
+    for (c1, r1, a1), (c2, r2, a2) in zip(results[:2], results[2:]):
+        assert c1 == c2
+        np.testing.assert_array_equal(r1, r2)
+        np.testing.assert_array_equal(a1, a2)
+    for climb, rows, a in results[:2]:
+        assert rows.size > 20 and not (vtype[rows] == 0).any()
+        t = types[vtype[rows]]
+        i = rows
+        c = code[i]
+        known = c >= 0
+        reach = (speed[i] + t[:, 7] * dt) * dt
+        kk = np.where(known, c, 0)
+        sins = np.stack([lanes.lookup(kk, pos[i] + d).sin_grade
+                         for d in (-t[:, 8], 0.0, reach)]).max(axis=0)
+        past = pos[i] + reach > length[np.where(known, c, n_lanes)]
+        s = np.where(known, sins, steep[-1])
+        s = np.maximum(s, np.where(past, after[np.where(known, c, n_lanes)], -1.0))
+        ref = limits.max_acceleration(speed[i], s, np.sqrt(1 - s * s), dt, t[:, 3], t[:, 4],
+                                      t[:, 5], t[:, 6], t[:, 1], t[:, 2], t[:, 7], g_mps2=g,
+                                      exact_climb=climb)
+        np.testing.assert_allclose(a, ref, rtol=0, atol=1e-9)
+        left = np.setdiff1d(np.flatnonzero(vtype > 0), rows)
+        t = types[vtype[left]]
+        lane = np.where(code[left] >= 0, code[left], n_lanes)
+        s = steep[lane]
+        assert limits.within_limits(t[:, 7], speed[left], s, np.sqrt(1 - s * s), dt, t[:, 3],
+                                    t[:, 4], t[:, 5], t[:, 6], t[:, 1], t[:, 2], g_mps2=g,
+                                    exact_climb=climb).all()

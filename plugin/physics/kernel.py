@@ -48,7 +48,7 @@ from numba import types as nb_types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from roadload.physics import accounting, core, drivetrain, tables
+from roadload.physics import accounting, core, drivetrain, limits, tables
 from roadload.physics.accounting import (FLOAT_COLUMNS, HOT_FLOATS, HOT_INTS, INT_COLUMNS,
                                          EdgeTable)
 from roadload.physics.tables import (  # the tables' columns, compile-time constants
@@ -150,6 +150,9 @@ _slips, _charge_after = compiled.slips, compiled.charge_after
 _loss_at, _drive_point = drivetrain.point_functions(_jit)
 _sumo_traction_parts = _jit(drivetrain.sumo_traction_parts)
 _wheel_input = _jit(drivetrain.wheel_input)
+#: The drivetrain limits of one vehicle (:func:`roadload.physics.limits.accel_cap` and the
+#: check it uses), for :func:`roadload.sim.loops.drivetrain_caps`.
+limits_compiled = compile_functions(limits, ("_demand", "_ok", "accel_cap"))
 
 #: A digest of the source of the modules whose functions and constants :func:`step_account`
 #: compiles in (:mod:`roadload.physics.core`, :mod:`~roadload.physics.drivetrain`,

@@ -95,16 +95,24 @@ def drivetrain_limits(drivetrain, wheel_radius_m) -> tuple[float, float]:
 
 
 def _demand(a, v0, h, inertial_mass_kg, grade_n, other_n, half_rho_cda, exact_climb):
-    """F(a) and F(a)·v̄(a) of the step (module notes). [N], [W]"""
+    """F(a) and F(a)·v̄(a) of the step (module notes); scalars or arrays alike (compiled
+    by :mod:`roadload.physics.kernel`). [N], [W]"""
     v_mean = v0 + h * a
     force = inertial_mass_kg * a + other_n + half_rho_cda * v_mean * v_mean
     if exact_climb:  # uphill: w = v_end/v̄ (= 2 from rest); downhill w = 1 (more demand)
-        moving = v_mean > 0.0
-        w = np.where(moving, (v0 + 2.0 * h * a) / np.where(moving, v_mean, 1.0), 2.0)
-        force = force + np.where(grade_n > 0.0, grade_n * w, grade_n)
+        moving = 1.0 * (v_mean > 0.0)
+        w = moving * ((v0 + 2.0 * h * a) / (v_mean + (1.0 - moving))) + (1.0 - moving) * 2.0
+        up = 1.0 * (grade_n > 0.0)
+        force = force + up * (grade_n * w) + (1.0 - up) * grade_n
     else:
         force = force + grade_n
     return force, force * v_mean
+
+
+def _ok(a, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb):
+    """Both limits hold at a (:func:`_demand`); scalars or arrays alike. [bool]"""
+    f, p = _demand(a, v0, h, m_i, grade, roll, k, exact_climb)
+    return (f <= f_max) & (p <= p_max)
 
 
 def within_limits(accel_mps2, speed_mps, sin_grade, cos_grade, dt_s, mass_kg,
@@ -117,6 +125,45 @@ def within_limits(accel_mps2, speed_mps, sin_grade, cos_grade, dt_s, mass_kg,
     return _ok(np.asarray(accel_mps2, float), np.asarray(speed_mps, float), 0.5 * float(dt_s),
                inertial_mass_kg, m * sin_grade, m * roll_coefficient * cos_grade, half_rho_cda,
                max_force_n, max_power_w, exact_climb)
+
+
+def accel_cap(v0, sin_g, cos_g, dt, m, m_i, c_rr, k, f_max, p_max, top, g, exact_climb):
+    """:func:`max_acceleration` of one vehicle (scalars; its parameters in the same
+    order, ``g`` for ``g_mps2``). Plain Python that numba compiles as it is
+    (:mod:`roadload.physics.kernel`, for the drivetrain limiter's loop
+    :func:`roadload.sim.loops.drivetrain_caps`). [m/s²]"""
+    h = 0.5 * dt
+    grade = m * g * sin_g
+    roll = m * g * c_rr * cos_g
+    alpha = m_i / h
+    g_lin, g_const = grade, 0.0
+    if exact_climb and grade > 0.0:
+        g_lin, g_const = 2.0 * grade, -grade * v0
+    b0 = roll - alpha * v0 + g_lin
+    a = top
+    for j in range(2):  # the torque limit F·u − F_max·u = 0, the power limit F·u − P_max = 0
+        cap = f_max if j == 0 else p_max
+        if not np.isfinite(cap):
+            continue
+        b = b0 - f_max if j == 0 else b0
+        c = g_const if j == 0 else g_const - p_max
+        u = (-b + np.sqrt(max(b * b - 4.0 * alpha * c, 0.0))) / (2.0 * alpha)
+        for _ in range(NEWTON_ITERATIONS):
+            u = u - ((k * u + alpha) * u * u + b * u + c) / ((3.0 * k * u + 2.0 * alpha) * u + b)
+        if np.isfinite(u):
+            a = min(a, (u - v0) / h)
+    stop = -v0 / dt
+    a = max(a - 1e-12 * (1.0 + abs(a)), stop) if a < top else top
+    if a > stop and not _ok(a, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb):
+        lo, hi = stop, a  # (rare) the Newton result is not admissible: bisect below it
+        for _ in range(BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            if _ok(mid, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb):
+                lo = mid
+            else:
+                hi = mid
+        a = lo
+    return a
 
 
 def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_mass_kg,
@@ -160,53 +207,24 @@ def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_ma
         the highest admissible a (module notes: to about 1e-12 m/s² below the root), and
         −v0/Δt (the vehicle stops; it cannot go backwards) where even that is not
         admissible. [m/s²]
+
+    Notes
+    -----
+    Each vehicle is :func:`accel_cap` (the one copy of the rule, which the limiter's
+    compiled loop runs too).
     """
     inputs = np.broadcast_arrays(
         *(np.asarray(x, float) for x in (speed_mps, sin_grade, cos_grade, mass_kg,
                                          inertial_mass_kg, roll_coefficient, half_rho_cda,
                                          max_force_n, max_power_w, ceiling_mps2)))
     shape = inputs[0].shape
-    v0, sin_g, cos_g, m, m_i, c_rr, k, f_max, p_max, top = (x.ravel() for x in inputs)
-    dt = float(dt_s)
-    h = 0.5 * dt
-    grade = m * g_mps2 * sin_g
-    roll = m * g_mps2 * c_rr * cos_g
-    alpha = m_i / h
-    if exact_climb:
-        up = grade > 0.0
-        g_lin = np.where(up, 2.0 * grade, grade)
-        g_const = np.where(up, -grade * v0, 0.0)
-    else:
-        g_lin, g_const = grade, np.zeros_like(grade)
-    b0 = roll - alpha * v0 + g_lin
-    a = top.copy()
+    v0, sin_g, cos_g, m, m_i, c_rr, k, f_max, p_max, top = (x.ravel().tolist() for x in inputs)
+    dt, g, climb = float(dt_s), float(g_mps2), bool(exact_climb)
     with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-        for b, c, cap in ((b0 - f_max, g_const, f_max), (b0, g_const - p_max, p_max)):
-            u = (-b + np.sqrt(np.maximum(b * b - 4.0 * alpha * c, 0.0))) / (2.0 * alpha)
-            for _ in range(NEWTON_ITERATIONS):
-                u = u - ((k * u + alpha) * u * u + b * u + c) / ((3.0 * k * u + 2.0 * alpha) * u + b)
-            a = np.where(np.isfinite(cap) & np.isfinite(u), np.minimum(a, (u - v0) / h), a)
-    a = np.where(a < top, np.maximum(a - 1e-12 * (1.0 + np.abs(a)), -v0 / dt), top)
-    bad = np.flatnonzero(~_ok(a, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb)
-                         & (a > -v0 / dt))
-    if bad.size:  # (rare) the Newton result is not admissible: bisect below it
-        sub = (v0[bad], h, m_i[bad], grade[bad], roll[bad], k[bad], f_max[bad], p_max[bad],
-               exact_climb)
-        lo, hi = -v0[bad] / dt, a[bad]
-        for _ in range(BISECTIONS):
-            mid = 0.5 * (lo + hi)
-            good = _ok(mid, *sub)
-            lo = np.where(good, mid, lo)
-            hi = np.where(good, hi, mid)
-        a[bad] = lo
-    out = a.reshape(shape)
+        out = np.array([accel_cap(*x, g, climb) for x in zip(
+            v0, sin_g, cos_g, [dt] * len(v0), m, m_i, c_rr, k, f_max, p_max, top)],
+            dtype=float).reshape(shape)
     return out if shape else float(out)
-
-
-def _ok(a, v0, h, m_i, grade, roll, k, f_max, p_max, exact_climb):
-    """Both limits hold at a (:func:`_demand`). [bool]"""
-    f, p = _demand(a, v0, h, m_i, grade, roll, k, exact_climb)
-    return (f <= f_max) & (p <= p_max)
 
 
 def limited(max_accel_mps2, ceiling_mps2) -> np.ndarray:

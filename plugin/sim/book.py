@@ -701,6 +701,16 @@ class EnergyBook:
             return False
         return True
 
+    def road_tables(self) -> tuple:
+        """The lane and piece rows the compiled loops read the road from
+        (:func:`roadload.physics.tables.lane_rows`, :func:`~roadload.physics.tables.piece_rows`),
+        built on the first call."""
+        if getattr(self, "_lane_rows", None) is None:
+            self._lane_rows = tables.lane_rows(self.lanes, self.edge_codes.lane_edge,
+                                               self.edge_codes.internal, self._roll_factor)
+            self._piece_rows = tables.piece_rows(self.lanes)
+        return self._lane_rows, self._piece_rows
+
     def _load_kernels(self) -> None:
         """The compiled loops (:func:`roadload.sim.loops.load`: built ahead of time at
         installation, else numba's, imported here on the first compiled step) and the
@@ -710,9 +720,7 @@ class EnergyBook:
         from roadload.sim import loops
 
         self._kernels = loops.load()
-        self._lane_rows = tables.lane_rows(self.lanes, self.edge_codes.lane_edge,
-                                           self.edge_codes.internal, self._roll_factor)
-        self._piece_rows = tables.piece_rows(self.lanes)
+        self.road_tables()
         self._type_table = (None, None, None)  # (VehicleArrays, columns, drive codes)
         self._static_args = None
         #: a step of account_compiled without SUMO's slope and without wind (no inputs of

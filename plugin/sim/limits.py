@@ -49,7 +49,7 @@ import time
 import numpy as np
 
 from roadload.physics import limits as phys
-from roadload.sim import adapter
+from roadload.sim import adapter, loops
 
 log = logging.getLogger(__name__)
 
@@ -58,6 +58,15 @@ LIMIT_MARGIN = 1e-3
 
 #: ``--limits`` values.
 LIMIT_MODES = ("off", "enforce")
+
+
+def _loops():
+    """The compiled loops (:func:`roadload.sim.loops.load`), else the same Python
+    functions uncompiled (:data:`roadload.sim.loops.PLAIN`)."""
+    try:
+        return loops.load()
+    except ImportError:
+        return loops.PLAIN
 
 
 def add_limits_argument(parser) -> None:
@@ -101,18 +110,20 @@ class DrivetrainLimiter:
         self.vehicles: set = set()
         self._state: dict = {}  # vehicle id -> the accel set in SUMO [m/s²], or "speed"
         self._n_types = 0
-        self._cols = {k: np.zeros(0) for k in (
-            "f_max", "p_max", "mass", "m_i", "c_rr", "k", "ceiling", "length")}
-        self._has = np.zeros(0, dtype=bool)
-        self._lanes = None  # per lane code (+1 for −1): steepest sin θ, rolling factor
+        self._table = np.zeros((0, len(loops.CAP_COLUMNS)))  # loops.CAP_COLUMNS per vType
+        self._lanes = None  # per lane code (+1 for −1): loops.drivetrain_caps's lane arrays
+        self._loops = None
+        self._out = (np.zeros(0, np.int64), np.zeros(0), np.zeros(0, np.int64))
 
     # ------------------------------------------------------------ set-up
     def _types(self, lis) -> None:
-        """Columns for the listener's vTypes that appeared since the last step."""
+        """Rows of the vType table for the listener's vTypes that appeared since the last
+        step."""
         if lis.type_count() == self._n_types:
             return
         types = lis.type_params()
         rho = lis.settings.air_density_kgpm3
+        rows = []
         for idx in range(self._n_types, len(types)):
             p, type_id = types[idx]
             accel, length, max_power = adapter.vtype_limits(self.conn, type_id)
@@ -121,23 +132,24 @@ class DrivetrainLimiter:
                 f_max, p_max = phys.drivetrain_limits(d, p.wheel_radius_m)
             else:
                 f_max, p_max = math.inf, max_power
-            row = {"f_max": f_max * (1.0 - self.margin), "p_max": p_max * (1.0 - self.margin),
-                   "mass": p.mass_kg, "m_i": p.mass_kg + p.rotating_mass_kg,
-                   "c_rr": p.roll_coefficient,
+            has = math.isfinite(f_max) or math.isfinite(p_max)
+            row = {"has": float(has), "f_max": f_max * (1.0 - self.margin),
+                   "p_max": p_max * (1.0 - self.margin), "mass": p.mass_kg,
+                   "m_i": p.mass_kg + p.rotating_mass_kg, "c_rr": p.roll_coefficient,
                    "k": 0.5 * rho * p.drag_coefficient * p.front_area_m2,
                    "ceiling": accel, "length": length}
-            for k, v in row.items():
-                self._cols[k] = np.append(self._cols[k], v)
-            has = math.isfinite(f_max) or math.isfinite(p_max)
-            self._has = np.append(self._has, has)
+            rows.append([row[c] for c in loops.CAP_COLUMNS])
             if has:
                 log.info("vType '%s': drivetrain limits enforced (wheel force %.0f N, wheel "
                          "power %.0f W, SUMO accel %.2f m/s²)", type_id, f_max, p_max, accel)
+        self._table = np.ascontiguousarray(np.vstack([self._table, np.array(rows, float)]))
         self._n_types = len(types)
 
     def _lane_tables(self, lis) -> tuple:
-        """Per lane code (the last entry for −1, an unknown lane): the steepest sin θ of the
-        lane and the surface's rolling factor; for −1 the network's steepest."""
+        """Per lane code, the last entry for −1 (an unknown lane): the lane's steepest
+        sin θ (for −1 the network's steepest), its surface's rolling factor, its length
+        (inf for −1) and the steepest sin θ past its end (NaN until asked of SUMO; for −1
+        the network's steepest); with the lane and piece rows of the road."""
         if self._lanes is None:
             lanes = lis.lanes
             n = len(lanes.lane_ids)
@@ -153,35 +165,35 @@ class DrivetrainLimiter:
             if roll is not None:
                 factor[:n] = roll[np.asarray(lanes.lane_edge_code, np.int64)]
                 factor[n] = roll.max()
-            self._lanes = (steep, factor)
-            self._next = np.full(n + 1, np.nan)  # steepest after the lane's end (lazy)
-            self._next[n] = steep[n]
-            self._length = np.append(np.asarray(lanes.lane_length_m, float), np.inf)
+            after = np.full(n + 1, np.nan)
+            after[n] = steep[n]
+            length = np.append(np.asarray(lanes.lane_length_m, float), np.inf)
+            road = lis.road_tables() if self._has_elevation(lis) else (
+                np.zeros((0, 8)), np.zeros((0, 8)))
+            self._lanes = (steep, factor, np.ascontiguousarray(length), after, *road)
+            self._loops = _loops()
         return self._lanes
 
-    def _after_end(self, lis, codes) -> np.ndarray:
+    @staticmethod
+    def _has_elevation(lis) -> bool:
+        return bool(getattr(lis.lanes, "has_elevation", True))
+
+    def _ask_after_end(self, lis, codes) -> None:
         """The steepest sin θ a vehicle can meet past the end of each lane of ``codes``
         (its links' internal lanes, the lanes they lead to, and the internal lanes that
-        follow those), asked of SUMO once per lane."""
-        nxt = self._next
-        out = nxt[codes]
-        new = np.isnan(out)
-        if new.any():
-            todo = np.unique(codes[new])
-            lanes = lis.lanes
-            steep = self._lanes[0]
-            code_of, succ = lanes.code_of, getattr(lanes, "successor_code", None)
-            for c in todo.tolist():
-                found = [code_of.get(x, -1) for x in adapter.lane_successors(
-                    self.conn, lanes.lane_ids[c])]
-                seen = [x for x in found if x >= 0]
-                chain = list(seen)
-                for _ in range(3):  # a junction's internal lanes may come in pieces
-                    chain = [int(succ[x]) for x in chain if succ is not None and succ[x] >= 0]
-                    seen += chain
-                nxt[c] = max((steep[x] for x in seen), default=0.0)
-            out = nxt[codes]
-        return out
+        follow those), asked of SUMO once per lane, into the lane table."""
+        lanes = lis.lanes
+        steep, after = self._lanes[0], self._lanes[3]
+        code_of, succ = lanes.code_of, getattr(lanes, "successor_code", None)
+        for c in np.unique(codes).tolist():
+            found = [code_of.get(x, -1) for x in adapter.lane_successors(
+                self.conn, lanes.lane_ids[c])]
+            seen = [x for x in found if x >= 0]
+            chain = list(seen)
+            for _ in range(3):  # a junction's internal lanes may come in pieces
+                chain = [int(succ[x]) for x in chain if succ is not None and succ[x] >= 0]
+                seen += chain
+            after[c] = max((steep[x] for x in seen), default=0.0)
 
     # ------------------------------------------------------------ the step
     def __call__(self, lis, time_s: float) -> None:
@@ -197,54 +209,26 @@ class DrivetrainLimiter:
         ids, vtype, speed, code, pos = lis.step_state()
         if not ids:
             return
-        has = self._has[vtype] if self._has.size else np.zeros(len(ids), bool)
-        rows = np.flatnonzero(has)
-        want = {}
-        if rows.size:
-            want = self._limits(lis, ids, rows, vtype[rows], speed[rows], code[rows],
-                                None if pos is None else pos[rows])
-        self._apply(lis, ids, want, speed, vtype)
+        self._apply(lis, ids, self._limits(lis, vtype, speed, code, pos), speed, vtype)
 
-    def _limits(self, lis, ids, rows, vt, v0, code, pos) -> dict:
-        """{row: a_max} for the vehicles the drivetrain limits below SUMO's accel."""
-        c = self._cols
-        steep, factor = self._lane_tables(lis)
-        dt = lis.dt_s
-        g = lis.settings.g_mps2
-        climb = lis.exact_climb
-        ceiling = c["ceiling"][vt]
-        lane = np.where(code >= 0, code, len(steep) - 1)
-        args = (c["mass"][vt], c["m_i"][vt], c["c_rr"][vt] * factor[lane], c["k"][vt],
-                c["f_max"][vt], c["p_max"][vt], ceiling)
-        reach = (v0 + ceiling * dt) * dt  # the farthest the front can go in the step
-        after = np.full(lane.size, -1.0)  # the steepest past the lane's end (−1: not reached)
-        if pos is not None:
-            past = np.flatnonzero(pos + reach > self._length[lane])
-            if past.size:
-                after[past] = self._after_end(lis, lane[past])
-        s = np.maximum(steep[lane], after)
-        near = np.flatnonzero(~phys.within_limits(ceiling, v0, s, np.sqrt(1.0 - s * s), dt,
-                                                  *args[:-1], g_mps2=g, exact_climb=climb))
-        if not near.size:
-            return {}
-        sub = tuple(x[near] for x in args)
-        if pos is not None and getattr(lis.lanes, "has_elevation", True):
-            # the grade under the back, the front and the front at the end of the next step
-            k = code[near]
-            known = k >= 0
-            kk = np.where(known, k, 0)
-            p = pos[near]
-            m = near.size
-            sins = lis.lanes.lookup(np.tile(kk, 3), np.concatenate(
-                (p - c["length"][vt[near]], p, p + reach[near]))).sin_grade.reshape(3, m)
-            s = np.maximum(np.where(known, sins.max(axis=0), steep[-1]), after[near])
-        else:
-            s = s[near]
-        a = phys.max_acceleration(v0[near], s, np.sqrt(1.0 - s * s), dt, *sub, g_mps2=g,
-                                  exact_climb=climb)
-        keep = phys.limited(a, ceiling[near])
-        near, a = near[keep], a[keep]
-        return dict(zip(rows[near].tolist(), a.tolist()))
+    def _limits(self, lis, vtype, speed, code, pos) -> dict:
+        """{row: a_max} for the vehicles the drivetrain limits below SUMO's accel
+        (:func:`roadload.sim.loops.drivetrain_caps`)."""
+        lane_arrays = self._lane_tables(lis)
+        n = len(vtype)
+        rows, accel, unknown = self._out
+        if rows.size < n:
+            rows, accel, unknown = self._out = (np.zeros(2 * n, np.int64), np.zeros(2 * n),
+                                                np.zeros(2 * n, np.int64))
+        have_pos = pos is not None and self._has_elevation(lis)
+        args = (vtype, speed, code, pos if pos is not None else speed, have_pos, self._table,
+                *lane_arrays, float(lis.dt_s), float(lis.settings.g_mps2),
+                bool(lis.exact_climb), rows, accel, unknown)
+        k, n_unknown = self._loops.drivetrain_caps(*args)
+        if n_unknown:  # lanes whose end some vehicle can pass for the first time
+            self._ask_after_end(lis, unknown[:n_unknown].copy())
+            k, n_unknown = self._loops.drivetrain_caps(*args)
+        return dict(zip(rows[:k].tolist(), accel[:k].tolist()))
 
     def _apply(self, lis, ids, want: dict, speed, vtype) -> None:
         """Tell SUMO: lower ``accel`` (or hold the speed) where ``want`` says, restore
@@ -252,7 +236,7 @@ class DrivetrainLimiter:
         dt = lis.dt_s
         state = self._state
         set_ids, set_a, hold_ids, hold_v, free_ids, free_a, unhold = [], [], [], [], [], [], []
-        ceiling = self._cols["ceiling"]
+        ceiling = self._table[:, loops.CAP_COLUMNS.index("ceiling")]
         for row, a in want.items():
             vid = ids[row]
             was = state.get(vid)

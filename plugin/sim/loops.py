@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from roadload.physics.accounting import FLOAT_COLUMNS
+from roadload.physics.limits import _ok, accel_cap
 from roadload.physics.tables import road_at
 
 log = logging.getLogger(__name__)
@@ -85,10 +86,15 @@ SIGNATURES = {
         "boolean", _F2, _F2]),
     "fcd_row_flags": ("void", [_I1, _F1, _F1, _F1, _F1, _F1, "boolean", "float64", "float64",
                                "int64", _B1, _B1]),
+    "drivetrain_caps": ("UniTuple(int64, 2)", [
+        # vtype, speed, code, pos, have_pos, types, lane_steep, lane_factor, lane_length,
+        _I1, _F1, _I1, _F1, "boolean", _F2, _F1, _F1, _F1,
+        # lane_after, lanes, pieces, dt, g, exact_climb, out_rows, out_a, out_lanes
+        _F1, _F2, _F2, "float64", "float64", "boolean", _I1, _F1, _I1]),
 }
 #: The loops of this module that :func:`load` compiles ...
 FUNCTIONS = ("advance_positions", "strays", "check_rereads", "move_rows", "open_join",
-             "fcd_row_flags")
+             "fcd_row_flags", "drivetrain_caps")
 #: ... and those of :mod:`roadload.physics.kernel` it gives with them.
 KERNEL_FUNCTIONS = ("step_account", "elevations")
 
@@ -255,6 +261,79 @@ def fcd_row_flags(code, t, x, y, v, a, have_xy, dt, slack, n_codes, first, tele)
         tele[i] = gap or jump
 
 
+#: Columns of the limiter's per-vType table (:func:`drivetrain_caps`'s ``types``): whether
+#: the vType has limits, F_max [N], P_max [W] (both with the margin), m [kg], m_i [kg],
+#: c_rr [-], ½ρc_dA [kg/m], SUMO's accel [m/s²], length [m].
+CAP_COLUMNS = ("has", "f_max", "p_max", "mass", "m_i", "c_rr", "k", "ceiling", "length")
+_C_HAS, _C_FMAX, _C_PMAX, _C_MASS, _C_MI, _C_CRR, _C_K, _C_TOP, _C_LEN = range(len(CAP_COLUMNS))
+
+
+def drivetrain_caps(vtype, speed, code, pos, have_pos, types, lane_steep, lane_factor,
+                    lane_length, lane_after, lanes, pieces, dt, g, exact_climb,
+                    out_rows, out_a, out_lanes):
+    """The drivetrain limiter's step (:class:`roadload.sim.limits.DrivetrainLimiter`), in
+    one pass over the vehicles: for each of a vType with limits (``types``, rows of
+    :data:`CAP_COLUMNS`), whether its drivetrain could give SUMO's ``accel`` over the
+    next step on the steepest grade it can meet; if not, its highest acceleration
+    (:func:`roadload.physics.limits.accel_cap`) on the steepest of the grades under its
+    back, its front and its front at the end of the step (:func:`road_at`; with
+    ``have_pos``) and past its lane's end, written to ``out_rows``/``out_a`` where it
+    is below ``accel``.
+
+    Per lane code, with a last entry for an unknown lane (−1): ``lane_steep``, the
+    lane's steepest sin θ; ``lane_factor``, its surface's rolling factor;
+    ``lane_length`` [m] (inf for −1); ``lane_after``, the steepest sin θ past its end
+    (NaN: not known yet). A vehicle that can pass the end of a lane whose
+    ``lane_after`` is NaN is left out and the lane written to ``out_lanes``: the caller
+    asks SUMO and runs the pass again. Returns (vehicles capped, lanes unknown).
+    Speeds [m/s], positions [m], Δt [s], g [m/s²]."""
+    n_lanes = lane_steep.shape[0] - 1
+    n = 0
+    n_unknown = 0
+    h = 0.5 * dt
+    for i in range(vtype.shape[0]):
+        t = vtype[i]
+        if types[t, _C_HAS] == 0.0:
+            continue
+        c = code[i]
+        lane = c if 0 <= c < n_lanes else n_lanes
+        v0 = speed[i]
+        top = types[t, _C_TOP]
+        reach = (v0 + top * dt) * dt  # the farthest the front can go in the step
+        after = -1.0  # the steepest past the lane's end (−1: not reached)
+        if have_pos and pos[i] + reach > lane_length[lane]:
+            after = lane_after[lane]
+            if np.isnan(after):
+                out_lanes[n_unknown] = lane
+                n_unknown += 1
+                continue
+        s = max(lane_steep[lane], after)
+        m = types[t, _C_MASS]
+        m_i = types[t, _C_MI]
+        c_rr = types[t, _C_CRR] * lane_factor[lane]
+        k = types[t, _C_K]
+        f_max = types[t, _C_FMAX]
+        p_max = types[t, _C_PMAX]
+        mg = m * g
+        if _ok(top, v0, h, m_i, mg * s, mg * c_rr * np.sqrt(1.0 - s * s), k, f_max, p_max,
+               exact_climb):
+            continue  # even on the steepest grade the drivetrain gives accel
+        if have_pos and lane < n_lanes:
+            # the grade under the back, the front and the front at the end of the step
+            p = pos[i]
+            s = road_at(c, p - types[t, _C_LEN], lanes, pieces, -1)[0]
+            s = max(s, road_at(c, p, lanes, pieces, -1)[0])
+            s = max(s, road_at(c, p + reach, lanes, pieces, -1)[0])
+            s = max(s, after)
+        a = accel_cap(v0, s, np.sqrt(1.0 - s * s), dt, m, m_i, c_rr, k, f_max, p_max, top, g,
+                      exact_climb)
+        if a < top:
+            out_rows[n] = i
+            out_a[n] = a
+            n += 1
+    return n, n_unknown
+
+
 #: The loops of this module uncompiled (what the NumPy stepper runs).
 PLAIN = types.SimpleNamespace(**{name: globals()[name] for name in FUNCTIONS}, source="python")
 
@@ -388,10 +467,14 @@ def load_jit():
 @functools.lru_cache(maxsize=None)
 def _jit_loops(kernel):
     """:func:`load_jit`'s namespace, compiled once a process."""
-    # open_join calls the compiled lookup (and is compiled in each process: numba's cache
-    # would not see a change of the function it calls in another file)
+    # open_join calls the compiled lookup, drivetrain_caps it and the limits' functions (both
+    # are compiled in each process: numba's cache would not see a change of a function
+    # they call in another file)
     compiled = kernel.compile_functions(sys.modules[__name__], FUNCTIONS,
-                                        road_at=kernel.road_at, uncached=("open_join",))
+                                        road_at=kernel.road_at,
+                                        accel_cap=kernel.limits_compiled.accel_cap,
+                                        _ok=kernel.limits_compiled._ok,
+                                        uncached=("open_join", "drivetrain_caps"))
     ns = types.SimpleNamespace(**{name: getattr(kernel, name) for name in KERNEL_FUNCTIONS},
                                **vars(compiled))
     ns.source = "jit"
