@@ -22,8 +22,12 @@ trips too), writes both reports under DIR (``off/``, ``enforce/``) and prints, f
 ``cost`` times the whole command as a user runs it, ``roadload -q run CFG --out D
 --end S --limits X`` in a fresh process, X alternating off/enforce (the order swapped
 every round, after one untimed run of each), wall and CPU time (user + system of the
-child), and prints each round's ratio enforce/off with the median and range. The host
-is shared: record ``uptime`` with the numbers.
+child), and prints each round's ratio enforce/off with the median and range, and the
+share of the enforce run's wall time spent in the limiter's hook (``summary.json``
+``limits.hook_time_s``, its calls into SUMO included): on this VM whole runs of the same
+command differ by up to ±15 % from one run to the next, so the ratio of two whole runs
+is noise-bound where the hook's share is a few per cent. Record ``uptime`` with the
+numbers.
 """
 
 from __future__ import annotations
@@ -135,7 +139,7 @@ def cost(args) -> None:
 
         for mode in ("off", "enforce"):  # untimed: caches, the lane index, the page cache
             _timed(cmd(mode, "w"), env)
-        ratios_wall, ratios_cpu = [], []
+        ratios_wall, ratios_cpu, shares = [], [], []
         for k in range(args.rounds):
             order = ("off", "enforce") if k % 2 == 0 else ("enforce", "off")
             t = {m: _timed(cmd(m, k), env) for m in order}
@@ -143,13 +147,19 @@ def cost(args) -> None:
             rc = t["enforce"][1] / t["off"][1]
             ratios_wall.append(rw)
             ratios_cpu.append(rc)
+            # the option's own work: the hook's time (its calls into SUMO included)
+            hook = json.loads(Path(f"{tmp}/enforce{k}/summary.json").read_text())[
+                "limits"]["hook_time_s"]
+            shares.append(hook / t["enforce"][0])
             print(f"round {k + 1} ({' '.join(order)}): off {t['off'][0]:.1f} s wall "
                   f"{t['off'][1]:.1f} s CPU, enforce {t['enforce'][0]:.1f} s wall "
-                  f"{t['enforce'][1]:.1f} s CPU; enforce/off wall {rw:.3f}, CPU {rc:.3f}",
-                  flush=True)
+                  f"{t['enforce'][1]:.1f} s CPU; enforce/off wall {rw:.3f}, CPU {rc:.3f}; "
+                  f"hook {hook:.2f} s = {shares[-1]:.1%} of the enforce run", flush=True)
         for name, r in (("wall", ratios_wall), ("CPU", ratios_cpu)):
             print(f"enforce/off {name}: median {statistics.median(r):.3f} "
                   f"(range {min(r):.3f}-{max(r):.3f}, {len(r)} rounds)")
+        print(f"hook share of the enforce runs' wall time: median {statistics.median(shares):.1%} "
+              f"(range {min(shares):.1%}-{max(shares):.1%})")
 
 
 def main() -> None:
