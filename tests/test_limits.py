@@ -418,12 +418,14 @@ def test_compare_passes_the_mode_to_its_runs_and_reports_it(tmp_path):
     assert len(trips) == 1 + 8  # hilltown_test's two OD pairs, four departures each
 
 
-def test_the_limiters_loop_compiled_and_uncompiled_and_against_the_lane_index(tmp_path):
-    """roadload.sim.loops.drivetrain_caps, the limiter's step: compiled (ahead of time or
-    numba's) and as plain Python the same to the last bit; each vehicle it caps gets
-    max_acceleration on the steepest of the lane index's grades (LaneIndex.lookup, the
-    NumPy lookup) under its back, its front and its front at the end of the step, and
-    each vehicle it leaves can take the vType's accel on its lane's steepest grade."""
+def test_the_limiters_loops_compiled_and_uncompiled_and_against_the_lane_index(tmp_path):
+    """roadload.sim.loops.drivetrain_screen and drivetrain_caps, the limiter's step:
+    compiled (ahead of time or numba's) and as plain Python the same to the last bit;
+    the screen leaves out only vehicles that can take the vType's accel on their
+    edge's steepest grade (and past its lanes' ends, near them); each vehicle the caps cap gets max_acceleration on the
+    steepest of the lane index's grades (LaneIndex.lookup, the NumPy lookup) under its
+    back, its front and its front at the end of the step; the others can take accel on
+    their lane's steepest grade."""
     from roadload.io.net import lane_index
     from roadload.physics import tables
     from roadload.sim import loops
@@ -440,9 +442,13 @@ def test_the_limiters_loop_compiled_and_uncompiled_and_against_the_lane_index(tm
     steep = np.append(steep, steep.max())
     length = np.append(np.asarray(lanes.lane_length_m, float), np.inf)
     after = np.append(np.full(n_lanes, 0.02), steep.max())  # (all known)
+    edge = np.append(np.asarray(lanes.lane_edge_code, np.int64), -1)
+    edge_steep = np.array([steep[edge == e].max() for e in edge])
+    edge_after = np.array([after[edge == e].max() for e in edge])
+    edge_length = np.array([length[edge == e].min() for e in edge])
     factor = np.ones(n_lanes + 1)
-    f_max, p_max = limits.drivetrain_limits(_id3().drivetrain, _id3().wheel_radius_m)
     id3 = _id3()
+    f_max, p_max = limits.drivetrain_limits(id3.drivetrain, id3.wheel_radius_m)
     #      has  f_max  p_max  mass       m_i                       c_rr  k     accel len
     types = np.array([[0.0, np.inf, np.inf, 1500.0, 1550.0, 0.01, 0.4, 2.6, 4.5],
                       [1.0, f_max, p_max, id3.mass_kg, id3.mass_kg + id3.rotating_mass_kg,
@@ -458,17 +464,38 @@ def test_the_limiters_loop_compiled_and_uncompiled_and_against_the_lane_index(tm
     results = []
     for fns in (loops.load(), loops.PLAIN):
         for climb in (False, True):
-            out = (np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64))
-            k, unknown = fns.drivetrain_caps(vtype, speed, code, pos, True, types, steep, factor,
-                                             length, after, *road, dt, g, climb, *out)
+            near = np.zeros(n, np.int64)
+            k, unknown = fns.drivetrain_screen(vtype, speed, code, pos, types, edge_steep,
+                                               edge_after, edge_length, factor, dt, g, climb,
+                                               near, np.zeros(n, np.int64))
             assert unknown == 0
-            results.append((climb, out[0][:k].copy(), out[1][:k].copy()))
-    for (c1, r1, a1), (c2, r2, a2) in zip(results[:2], results[2:]):
+            near = near[:k].copy()
+            out = (np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64))
+            k, unknown = fns.drivetrain_caps(near, vtype, speed, code[near], pos[near], True,
+                                             types, steep, factor, length, after, *road, dt, g,
+                                             climb, *out)
+            assert unknown == 0
+            results.append((climb, near, out[0][:k].copy(), out[1][:k].copy()))
+    for (c1, n1, r1, a1), (c2, n2, r2, a2) in zip(results[:2], results[2:]):
         assert c1 == c2
+        np.testing.assert_array_equal(n1, n2)
         np.testing.assert_array_equal(r1, r2)
         np.testing.assert_array_equal(a1, a2)
-    for climb, rows, a in results[:2]:
-        assert rows.size > 20 and not (vtype[rows] == 0).any()
+
+    def can_take_accel(i, s, climb):
+        t = types[vtype[i]]
+        return limits.within_limits(t[:, 7], speed[i], s, np.sqrt(1 - s * s), dt, t[:, 3],
+                                    t[:, 4], t[:, 5], t[:, 6], t[:, 1], t[:, 2], g_mps2=g,
+                                    exact_climb=climb)
+
+    for climb, near, rows, a in results[:2]:
+        assert rows.size > 20 and not (vtype[rows] == 0).any() and np.isin(rows, near).all()
+        lane_of = np.where(code >= 0, code, n_lanes)
+        out = np.setdiff1d(np.flatnonzero(vtype > 0), near)
+        lane = lane_of[out]
+        ends = pos[out] + (speed[out] + types[vtype[out], 7] * dt) * dt > edge_length[lane] - 0.01
+        s = np.maximum(edge_steep[lane], np.where(ends, edge_after[lane], -1.0))
+        assert can_take_accel(out, s, climb).all()
         t = types[vtype[rows]]
         i = rows
         c = code[i]
@@ -477,17 +504,55 @@ def test_the_limiters_loop_compiled_and_uncompiled_and_against_the_lane_index(tm
         kk = np.where(known, c, 0)
         sins = np.stack([lanes.lookup(kk, pos[i] + d).sin_grade
                          for d in (-t[:, 8], 0.0, reach)]).max(axis=0)
-        past = pos[i] + reach > length[np.where(known, c, n_lanes)]
+        past = pos[i] + reach > length[lane_of[i]]
         s = np.where(known, sins, steep[-1])
-        s = np.maximum(s, np.where(past, after[np.where(known, c, n_lanes)], -1.0))
+        s = np.maximum(s, np.where(past, after[lane_of[i]], -1.0))
         ref = limits.max_acceleration(speed[i], s, np.sqrt(1 - s * s), dt, t[:, 3], t[:, 4],
                                       t[:, 5], t[:, 6], t[:, 1], t[:, 2], t[:, 7], g_mps2=g,
                                       exact_climb=climb)
         np.testing.assert_allclose(a, ref, rtol=0, atol=1e-9)
-        left = np.setdiff1d(np.flatnonzero(vtype > 0), rows)
-        t = types[vtype[left]]
-        lane = np.where(code[left] >= 0, code[left], n_lanes)
-        s = steep[lane]
-        assert limits.within_limits(t[:, 7], speed[left], s, np.sqrt(1 - s * s), dt, t[:, 3],
-                                    t[:, 4], t[:, 5], t[:, 6], t[:, 1], t[:, 2], g_mps2=g,
-                                    exact_climb=climb).all()
+        left = np.setdiff1d(near, rows)
+        lane = lane_of[left]
+        s = np.maximum(steep[lane], np.where(pos[left] + (speed[left] + types[vtype[left], 7]
+                                                            * dt) * dt > length[lane],
+                                             after[lane], -1.0))
+        assert can_take_accel(left, s, climb).all()
+
+
+def test_tracing_vehicles_does_not_change_the_limited_traffic(tmp_path):
+    """hilltown's medium demand with every EV an ID.3 and the limits enforced, 300 s: the
+    same traffic with and without ``--trace`` (the limiter reads the lanes and positions
+    of the vehicles it looks at closely from SUMO; the listener follows the others'
+    between lane ends, and reads the traced vehicles' every step). Without that, a
+    traced vehicle's exact lane gave another cap and the traffic diverged."""
+    import pandas as pd
+
+    from roadload.cli.run import write_run_reports
+    from roadload.sim.runner import RunOptions, run
+
+    hill = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+    vt = _id3_vtype()
+    vt.set("id", "ev_car")
+    vt.set("accel", "2.6")
+    vt.set("maxSpeed", "29")
+    (tmp_path / "vtypes.add.xml").write_text(
+        "<additional>\n" + ET.tostring(vt, encoding="unicode") + "\n</additional>\n")
+    cfg = tmp_path / "id3.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{hill / "hilltown.net.xml"}"/>'
+                   f'<route-files value="{hill / "background_medium.rou.xml"}"/>'
+                   f'<additional-files value="vtypes.add.xml"/></input><time><end value="300"/>'
+                   f'<step-length value="0.2"/></time><random_number><seed value="42"/>'
+                   f'</random_number></configuration>')
+    plain = run(RunOptions(config=cfg, limits="enforce"))
+    write_run_reports(plain, tmp_path / "plain")
+    a = pd.read_csv(tmp_path / "plain" / "vehicles.csv").set_index("vehicle_id")
+    assert plain.listener.hooks[0].summary()["vehicles_limited"] > 20
+    traced = [str(v) for v in a.index[a.depart_s < 100][:12]]
+    res = run(RunOptions(config=cfg, limits="enforce", trace=tuple(traced)))
+    write_run_reports(res, tmp_path / "traced")
+    b = pd.read_csv(tmp_path / "traced" / "vehicles.csv").set_index("vehicle_id")
+    assert list(a.index) == list(b.index)
+    for col in ("status", "depart_s", "travel_time_s", "distance_m"):
+        pd.testing.assert_series_equal(a[col], b[col])
+    others = a.index.difference(traced)
+    pd.testing.assert_series_equal(a.loc[others, "battery_wh"], b.loc[others, "battery_wh"])

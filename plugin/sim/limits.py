@@ -162,8 +162,9 @@ class DrivetrainLimiter:
             steep = np.append(steep, steep.max() if n else 0.0)
             factor = np.ones(n + 1)
             roll = lis.rolling_factors()
+            edge = np.asarray(lanes.lane_edge_code, np.int64)
             if roll is not None:
-                factor[:n] = roll[np.asarray(lanes.lane_edge_code, np.int64)]
+                factor[:n] = roll[edge]
                 factor[n] = roll.max()
             after = np.full(n + 1, np.nan)
             after[n] = steep[n]
@@ -171,6 +172,18 @@ class DrivetrainLimiter:
             road = lis.road_tables() if self._has_elevation(lis) else (
                 np.zeros((0, 8)), np.zeros((0, 8)))
             self._lanes = (steep, factor, np.ascontiguousarray(length), after, *road)
+            # per lane, its edge's (drivetrain_screen): the steepest grade and shortest
+            # length of its lanes, the steepest past their ends (NaN: not asked yet)
+            self._edge_of = edge
+            self._edge_steep, self._edge_length = steep.copy(), length.copy()
+            if n:
+                top = np.full(edge.max() + 1, -np.inf)
+                np.maximum.at(top, edge, steep[:n])
+                short = np.full(edge.max() + 1, np.inf)
+                np.minimum.at(short, edge, length[:n])
+                self._edge_steep[:n], self._edge_length[:n] = top[edge], short[edge]
+            self._edge_after = after.copy()
+            self._edge_lanes = {}  # edge code -> its lane codes (filled as asked)
             self._loops = _loops()
         return self._lanes
 
@@ -186,6 +199,8 @@ class DrivetrainLimiter:
         steep, after = self._lanes[0], self._lanes[3]
         code_of, succ = lanes.code_of, getattr(lanes, "successor_code", None)
         for c in np.unique(codes).tolist():
+            if not np.isnan(after[c]):
+                continue
             found = [code_of.get(x, -1) for x in adapter.lane_successors(
                 self.conn, lanes.lane_ids[c])]
             seen = [x for x in found if x >= 0]
@@ -194,6 +209,22 @@ class DrivetrainLimiter:
                 chain = [int(succ[x]) for x in chain if succ is not None and succ[x] >= 0]
                 seen += chain
             after[c] = max((steep[x] for x in seen), default=0.0)
+
+    def _ask_edges(self, lis, codes) -> None:
+        """The steepest sin θ on each lane's edge or past the end of any of its lanes
+        (``drivetrain_screen``'s ``edge_steep``), for the lanes ``codes``."""
+        edge_of = self._edge_of
+        if not self._edge_lanes:
+            order = np.argsort(edge_of, kind="stable")
+            bounds = np.flatnonzero(np.diff(edge_of[order])) + 1
+            for group in np.split(order, bounds):
+                if group.size:
+                    self._edge_lanes[int(edge_of[group[0]])] = group
+        after = self._lanes[3]
+        for e in np.unique(edge_of[codes]).tolist():
+            group = self._edge_lanes[e]
+            self._ask_after_end(lis, group)
+            self._edge_after[group] = after[group].max()
 
     # ------------------------------------------------------------ the step
     def __call__(self, lis, time_s: float) -> None:
@@ -209,25 +240,45 @@ class DrivetrainLimiter:
         ids, vtype, speed, code, pos = lis.step_state()
         if not ids:
             return
-        self._apply(lis, ids, self._limits(lis, vtype, speed, code, pos), speed, vtype)
+        self._apply(lis, ids, self._limits(lis, ids, vtype, speed, code, pos), speed, vtype)
 
-    def _limits(self, lis, vtype, speed, code, pos) -> dict:
-        """{row: a_max} for the vehicles the drivetrain limits below SUMO's accel
-        (:func:`roadload.sim.loops.drivetrain_caps`)."""
-        lane_arrays = self._lane_tables(lis)
+    def _limits(self, lis, ids, vtype, speed, code, pos) -> dict:
+        """{row: a_max} for the vehicles the drivetrain limits below SUMO's accel: a
+        first pass on the steepest grade of each vehicle's edge (the listener's lane
+        codes and positions, :func:`roadload.sim.loops.drivetrain_screen`), then, for
+        those it leaves,
+        their lane and lane position read from SUMO (the listener's are followed, not
+        read, between lane ends: so the caps, and the traffic, do not depend on which
+        vehicles are traced) and :func:`roadload.sim.loops.drivetrain_caps`."""
+        steep, factor, length, after, lanes, pieces = self._lane_tables(lis)
         n = len(vtype)
         rows, accel, unknown = self._out
         if rows.size < n:
             rows, accel, unknown = self._out = (np.zeros(2 * n, np.int64), np.zeros(2 * n),
                                                 np.zeros(2 * n, np.int64))
+        dt, g, climb = float(lis.dt_s), float(lis.settings.g_mps2), bool(lis.exact_climb)
+        fns = self._loops
         have_pos = pos is not None and self._has_elevation(lis)
-        args = (vtype, speed, code, pos if pos is not None else speed, have_pos, self._table,
-                *lane_arrays, float(lis.dt_s), float(lis.settings.g_mps2),
-                bool(lis.exact_climb), rows, accel, unknown)
-        k, n_unknown = self._loops.drivetrain_caps(*args)
-        if n_unknown:  # lanes whose end some vehicle can pass for the first time
+        screen = (vtype, speed, code, pos if have_pos else np.full(n, -np.inf), self._table,
+                  self._edge_steep, self._edge_after, self._edge_length, factor, dt, g, climb,
+                  rows, unknown)
+        k, n_unknown = fns.drivetrain_screen(*screen)
+        if n_unknown:  # edges that a limited vehicle is on for the first time
+            self._ask_edges(lis, unknown[:n_unknown].copy())
+            k, n_unknown = fns.drivetrain_screen(*screen)
+        if not k:
+            return {}
+        near = rows[:k].copy()
+        if have_pos:
+            lane, pos = lis.reader.lane_codes_at(ids, near)
+        else:
+            lane, pos = code[near], np.zeros(k)
+        caps = (near, vtype, speed, lane, pos, have_pos, self._table, steep, factor, length,
+                after, lanes, pieces, dt, g, climb, rows, accel, unknown)
+        k, n_unknown = fns.drivetrain_caps(*caps)
+        if n_unknown:
             self._ask_after_end(lis, unknown[:n_unknown].copy())
-            k, n_unknown = self._loops.drivetrain_caps(*args)
+            k, n_unknown = fns.drivetrain_caps(*caps)
         return dict(zip(rows[:k].tolist(), accel[:k].tolist()))
 
     def _apply(self, lis, ids, want: dict, speed, vtype) -> None:

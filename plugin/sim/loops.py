@@ -86,15 +86,22 @@ SIGNATURES = {
         "boolean", _F2, _F2]),
     "fcd_row_flags": ("void", [_I1, _F1, _F1, _F1, _F1, _F1, "boolean", "float64", "float64",
                                "int64", _B1, _B1]),
+    "drivetrain_screen": ("UniTuple(int64, 2)", [
+        # vtype, speed, code, pos, types, edge_steep, edge_after, edge_length, lane_factor,
+        _I1, _F1, _I1, _F1, _F2, _F1, _F1, _F1, _F1,
+        # dt, g, exact_climb, out_rows, out_lanes
+        "float64", "float64", "boolean", _I1, _I1]),
     "drivetrain_caps": ("UniTuple(int64, 2)", [
-        # vtype, speed, code, pos, have_pos, types, lane_steep, lane_factor, lane_length,
-        _I1, _F1, _I1, _F1, "boolean", _F2, _F1, _F1, _F1,
-        # lane_after, lanes, pieces, dt, g, exact_climb, out_rows, out_a, out_lanes
-        _F1, _F2, _F2, "float64", "float64", "boolean", _I1, _F1, _I1]),
+        # rows, vtype, speed, code, pos, have_pos, types, lane_steep, lane_factor,
+        _I1, _I1, _F1, _I1, _F1, "boolean", _F2, _F1, _F1,
+        # lane_length, lane_after, lanes, pieces, dt, g, exact_climb, out_rows, out_a,
+        _F1, _F1, _F2, _F2, "float64", "float64", "boolean", _I1, _F1,
+        # out_lanes
+        _I1]),
 }
 #: The loops of this module that :func:`load` compiles ...
 FUNCTIONS = ("advance_positions", "strays", "check_rereads", "move_rows", "open_join",
-             "fcd_row_flags", "drivetrain_caps")
+             "fcd_row_flags", "drivetrain_screen", "drivetrain_caps")
 #: ... and those of :mod:`roadload.physics.kernel` it gives with them.
 KERNEL_FUNCTIONS = ("step_account", "elevations")
 
@@ -266,19 +273,67 @@ def fcd_row_flags(code, t, x, y, v, a, have_xy, dt, slack, n_codes, first, tele)
 #: c_rr [-], ½ρc_dA [kg/m], SUMO's accel [m/s²], length [m].
 CAP_COLUMNS = ("has", "f_max", "p_max", "mass", "m_i", "c_rr", "k", "ceiling", "length")
 _C_HAS, _C_FMAX, _C_PMAX, _C_MASS, _C_MI, _C_CRR, _C_K, _C_TOP, _C_LEN = range(len(CAP_COLUMNS))
+#: :func:`drivetrain_screen` looks past the end of an edge's lanes from this far before the
+#: end of its shortest lane on (the listener's followed lane positions are SUMO's to
+#: :data:`roadload.sim.listener.LANE_POS_TOLERANCE_M`). [m]
+SCREEN_MARGIN_M = 0.01
 
 
-def drivetrain_caps(vtype, speed, code, pos, have_pos, types, lane_steep, lane_factor,
+def drivetrain_screen(vtype, speed, code, pos, types, edge_steep, edge_after, edge_length,
+                      lane_factor, dt, g, exact_climb, out_rows, out_lanes):
+    """The drivetrain limiter's first pass (:class:`roadload.sim.limits.DrivetrainLimiter`):
+    of the vehicles of a vType with limits (``types``, rows of :data:`CAP_COLUMNS`),
+    those whose drivetrain could not give SUMO's ``accel`` over the next step on the
+    steepest grade of any lane of their edge (``edge_steep``) and, where their front
+    can come within :data:`SCREEN_MARGIN_M` of the end of its shortest lane
+    (``edge_length``), past the end of any of them (``edge_after``), into
+    ``out_rows``. Only the edge of the lane code is used, and the lane position
+    ``pos`` with that margin: so the pass holds for the lane and place the listener
+    follows a vehicle on between lane ends as for those SUMO has. A vehicle whose
+    ``edge_after`` is needed and NaN (not known yet) is left out and its lane written
+    to ``out_lanes``: the caller asks SUMO and runs the pass again. Per lane code (a last
+    entry for −1, an unknown lane): the ``edge_*`` arrays of the lane's edge and
+    ``lane_factor`` (the surface's rolling factor). Returns (vehicles written, lanes
+    unknown). [m/s], [m], [s], [m/s²]"""
+    n_lanes = edge_steep.shape[0] - 1
+    n = 0
+    n_unknown = 0
+    h = 0.5 * dt
+    for i in range(vtype.shape[0]):
+        t = vtype[i]
+        if types[t, _C_HAS] == 0.0:
+            continue
+        c = code[i]
+        lane = c if 0 <= c < n_lanes else n_lanes
+        top = types[t, _C_TOP]
+        s = edge_steep[lane]
+        if pos[i] + (speed[i] + top * dt) * dt > edge_length[lane] - SCREEN_MARGIN_M:
+            after = edge_after[lane]
+            if np.isnan(after):
+                out_lanes[n_unknown] = lane
+                n_unknown += 1
+                continue
+            s = max(s, after)
+        mg = types[t, _C_MASS] * g
+        if not _ok(top, speed[i], h, types[t, _C_MI], mg * s,
+                   mg * types[t, _C_CRR] * lane_factor[lane] * np.sqrt(1.0 - s * s),
+                   types[t, _C_K], types[t, _C_FMAX], types[t, _C_PMAX], exact_climb):
+            out_rows[n] = i
+            n += 1
+    return n, n_unknown
+
+
+def drivetrain_caps(rows, vtype, speed, code, pos, have_pos, types, lane_steep, lane_factor,
                     lane_length, lane_after, lanes, pieces, dt, g, exact_climb,
                     out_rows, out_a, out_lanes):
-    """The drivetrain limiter's step (:class:`roadload.sim.limits.DrivetrainLimiter`), in
-    one pass over the vehicles: for each of a vType with limits (``types``, rows of
-    :data:`CAP_COLUMNS`), whether its drivetrain could give SUMO's ``accel`` over the
-    next step on the steepest grade it can meet; if not, its highest acceleration
-    (:func:`roadload.physics.limits.accel_cap`) on the steepest of the grades under its
-    back, its front and its front at the end of the step (:func:`road_at`; with
-    ``have_pos``) and past its lane's end, written to ``out_rows``/``out_a`` where it
-    is below ``accel``.
+    """The drivetrain limiter's caps, for the vehicles ``rows`` (of
+    :func:`drivetrain_screen`) on the lanes ``code`` at the lane positions ``pos``, as
+    SUMO has them (both per entry of ``rows``; ``vtype`` and ``speed`` per vehicle):
+    the highest acceleration of each (:func:`roadload.physics.limits.accel_cap`) on the
+    steepest of the grades under its back, its front and its front at the end of the
+    step (:func:`road_at`; with ``have_pos``) and, where that front is past its lane's
+    end, of ``lane_after``; written to ``out_rows``/``out_a`` where it is below the
+    vType's ``accel``.
 
     Per lane code, with a last entry for an unknown lane (−1): ``lane_steep``, the
     lane's steepest sin θ; ``lane_factor``, its surface's rolling factor;
@@ -291,17 +346,16 @@ def drivetrain_caps(vtype, speed, code, pos, have_pos, types, lane_steep, lane_f
     n = 0
     n_unknown = 0
     h = 0.5 * dt
-    for i in range(vtype.shape[0]):
+    for j in range(rows.shape[0]):
+        i = rows[j]
         t = vtype[i]
-        if types[t, _C_HAS] == 0.0:
-            continue
-        c = code[i]
+        c = code[j]
         lane = c if 0 <= c < n_lanes else n_lanes
         v0 = speed[i]
         top = types[t, _C_TOP]
         reach = (v0 + top * dt) * dt  # the farthest the front can go in the step
         after = -1.0  # the steepest past the lane's end (−1: not reached)
-        if have_pos and pos[i] + reach > lane_length[lane]:
+        if have_pos and pos[j] + reach > lane_length[lane]:
             after = lane_after[lane]
             if np.isnan(after):
                 out_lanes[n_unknown] = lane
@@ -317,10 +371,10 @@ def drivetrain_caps(vtype, speed, code, pos, have_pos, types, lane_steep, lane_f
         mg = m * g
         if _ok(top, v0, h, m_i, mg * s, mg * c_rr * np.sqrt(1.0 - s * s), k, f_max, p_max,
                exact_climb):
-            continue  # even on the steepest grade the drivetrain gives accel
+            continue  # even on its lane's steepest grade the drivetrain gives accel
         if have_pos and lane < n_lanes:
             # the grade under the back, the front and the front at the end of the step
-            p = pos[i]
+            p = pos[j]
             s = road_at(c, p - types[t, _C_LEN], lanes, pieces, -1)[0]
             s = max(s, road_at(c, p, lanes, pieces, -1)[0])
             s = max(s, road_at(c, p + reach, lanes, pieces, -1)[0])
@@ -332,7 +386,6 @@ def drivetrain_caps(vtype, speed, code, pos, have_pos, types, lane_steep, lane_f
             out_a[n] = a
             n += 1
     return n, n_unknown
-
 
 #: The loops of this module uncompiled (what the NumPy stepper runs).
 PLAIN = types.SimpleNamespace(**{name: globals()[name] for name in FUNCTIONS}, source="python")
@@ -474,7 +527,8 @@ def _jit_loops(kernel):
                                         road_at=kernel.road_at,
                                         accel_cap=kernel.limits_compiled.accel_cap,
                                         _ok=kernel.limits_compiled._ok,
-                                        uncached=("open_join", "drivetrain_caps"))
+                                        uncached=("open_join", "drivetrain_screen",
+                                                  "drivetrain_caps"))
     ns = types.SimpleNamespace(**{name: getattr(kernel, name) for name in KERNEL_FUNCTIONS},
                                **vars(compiled))
     ns.source = "jit"
