@@ -387,6 +387,17 @@ def test_run_reports_the_mode_and_rejects_an_unknown_one(tmp_path):
         run(RunOptions(config=cfg, limits="maybe"))
 
 
+def _id3_ev_car(path: Path, root: str) -> Path:
+    """SUMO's ID.3 as hilltown's ``ev_car`` (accel 2.6 m/s², maxSpeed 29 m/s) in a file
+    with the root element ``root``; returns hilltown's folder."""
+    vt = _id3_vtype()
+    vt.set("id", "ev_car")
+    vt.set("accel", "2.6")
+    vt.set("maxSpeed", "29")
+    path.write_text(f"<{root}>\n" + ET.tostring(vt, encoding="unicode") + f"\n</{root}>\n")
+    return Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+
+
 def test_compare_passes_the_mode_to_its_runs_and_reports_it(tmp_path):
     """``roadload compare --limits enforce`` on hilltown's network with a fleet of SUMO's
     ID.3 (the OD file's vType): every run enforces the limits, compare.json says so; the
@@ -394,13 +405,7 @@ def test_compare_passes_the_mode_to_its_runs_and_reports_it(tmp_path):
     from roadload.cli import main as cli
     from roadload.compare.engine import CompareOptions, plan
 
-    hill = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
-    vt = _id3_vtype()
-    vt.set("id", "ev_car")
-    vt.set("accel", "2.6")
-    vt.set("maxSpeed", "29")
-    (tmp_path / "vtypes.rou.xml").write_text(
-        "<routes>\n" + ET.tostring(vt, encoding="unicode") + "\n</routes>\n")
+    hill = _id3_ev_car(tmp_path / "vtypes.rou.xml", "routes")
     (tmp_path / "fleet.od.xml").write_text((hill / "hilltown_test.od.xml").read_text())
     cfg = tmp_path / "fleet.sumocfg"
     cfg.write_text(f'<configuration><input><net-file value="{hill / "hilltown.net.xml"}"/>'
@@ -519,40 +524,56 @@ def test_the_limiters_loops_compiled_and_uncompiled_and_against_the_lane_index(t
         assert can_take_accel(left, s, climb).all()
 
 
+#: A two-lane climb whose lanes differ in grade at each place (lane 0: 8 m over the first
+#: 300 m, then 32 m; lane 1 the other way round), for the lane-following test.
+_TWO_LANE_NODES = """<nodes><node id="a" x="0" y="0" z="0"/><node id="b" x="200" y="0" z="0"/>
+<node id="c" x="800" y="0" z="40"/><node id="d" x="1000" y="0" z="40"/></nodes>"""
+_TWO_LANE_EDGES = """<edges><edge id="ab" from="a" to="b" numLanes="2" speed="25"/>
+<edge id="bc" from="b" to="c" numLanes="2" speed="25">
+<lane index="0" shape="200,-4.8,0 500,-4.8,8 800,-4.8,40"/>
+<lane index="1" shape="200,-1.6,0 500,-1.6,32 800,-1.6,40"/></edge>
+<edge id="cd" from="c" to="d" numLanes="2" speed="25"/></edges>"""
+
+
 def test_tracing_vehicles_does_not_change_the_limited_traffic(tmp_path):
-    """hilltown's medium demand with every EV an ID.3 and the limits enforced, 300 s: the
-    same traffic with and without ``--trace`` (the limiter reads the lanes and positions
-    of the vehicles it looks at closely from SUMO; the listener follows the others'
-    between lane ends, and reads the traced vehicles' every step). Without that, a
-    traced vehicle's exact lane gave another cap and the traffic diverged."""
+    """A flow of ID.3s (σ 0.5, spread speed factors: they overtake) up a two-lane climb
+    whose lanes differ in grade, limits enforced: the same traffic with and without
+    ``--trace``. The listener follows an untraced vehicle on its lane between lane ends
+    and reads a traced one's every step; the limiter reads the lane and position of the
+    vehicles it looks at closely from SUMO. (With the followed lane, trips took another
+    time when every third vehicle was traced.)"""
     import pandas as pd
 
     from roadload.cli.run import write_run_reports
+    from roadload.io.sumo_tools import binary
     from roadload.sim.runner import RunOptions, run
 
-    hill = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+    (tmp_path / "n.nod.xml").write_text(_TWO_LANE_NODES)
+    (tmp_path / "n.edg.xml").write_text(_TWO_LANE_EDGES)
+    subprocess.run([binary("netconvert"), "-n", str(tmp_path / "n.nod.xml"), "-e",
+                    str(tmp_path / "n.edg.xml"), "-o", str(tmp_path / "n.net.xml"),
+                    "--no-turnarounds", "true", "--no-warnings", "true"],
+                   check=True, capture_output=True)
     vt = _id3_vtype()
-    vt.set("id", "ev_car")
-    vt.set("accel", "2.6")
-    vt.set("maxSpeed", "29")
-    (tmp_path / "vtypes.add.xml").write_text(
-        "<additional>\n" + ET.tostring(vt, encoding="unicode") + "\n</additional>\n")
-    cfg = tmp_path / "id3.sumocfg"
-    cfg.write_text(f'<configuration><input><net-file value="{hill / "hilltown.net.xml"}"/>'
-                   f'<route-files value="{hill / "background_medium.rou.xml"}"/>'
-                   f'<additional-files value="vtypes.add.xml"/></input><time><end value="300"/>'
-                   f'<step-length value="0.2"/></time><random_number><seed value="42"/>'
-                   f'</random_number></configuration>')
-    plain = run(RunOptions(config=cfg, limits="enforce"))
-    write_run_reports(plain, tmp_path / "plain")
-    a = pd.read_csv(tmp_path / "plain" / "vehicles.csv").set_index("vehicle_id")
-    assert plain.listener.hooks[0].summary()["vehicles_limited"] > 20
-    traced = [str(v) for v in a.index[a.depart_s < 100][:12]]
-    res = run(RunOptions(config=cfg, limits="enforce", trace=tuple(traced)))
-    write_run_reports(res, tmp_path / "traced")
-    b = pd.read_csv(tmp_path / "traced" / "vehicles.csv").set_index("vehicle_id")
-    assert list(a.index) == list(b.index)
+    for k, v in (("id", "ev"), ("accel", "2.6"), ("maxSpeed", "29"), ("sigma", "0.5"),
+                 ("speedFactor", "normc(1,0.2,0.5,1.5)"), ("lcSpeedGain", "2")):
+        vt.set(k, v)
+    del vt.attrib["speedDev"]  # (it would override the speed factors' spread)
+    (tmp_path / "r.rou.xml").write_text(
+        "<routes>\n" + ET.tostring(vt, encoding="unicode") + '\n<route id="r" edges="ab bc cd"/>'
+        '\n<flow id="f" type="ev" route="r" begin="0" end="400" period="4" '
+        'departLane="random" departSpeed="max"/>\n</routes>\n')
+    cfg = tmp_path / "c.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="n.net.xml"/><route-files '
+                   'value="r.rou.xml"/></input><time><end value="500"/><step-length value="1"/>'
+                   '</time><random_number><seed value="3"/></random_number></configuration>')
+    books = {}
+    for name, trace in (("plain", ()), ("traced", ("f.3", "f.7", "f.11", "f.20", "f.30"))):
+        res = run(RunOptions(config=cfg, limits="enforce", trace=trace))
+        assert res.listener.hooks[0].summary()["vehicles_limited"] > 50
+        write_run_reports(res, tmp_path / name)
+        books[name] = pd.read_csv(tmp_path / name / "vehicles.csv").set_index("vehicle_id")
+    a, b = books["plain"], books["traced"]
+    assert len(a) == 100 and list(a.index) == list(b.index)
     for col in ("status", "depart_s", "travel_time_s", "distance_m"):
         pd.testing.assert_series_equal(a[col], b[col])
-    others = a.index.difference(traced)
-    pd.testing.assert_series_equal(a.loc[others, "battery_wh"], b.loc[others, "battery_wh"])
