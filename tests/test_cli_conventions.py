@@ -44,6 +44,13 @@ def test_run_a_bad_sumo_option_is_sumo_s_message_on_one_line(tmp_path):
     r = cli("-q", "run", cfg, "--out", out, "--", "--time-to-teleprot", "100")
     one_line_error(r, "time-to-teleprot")
     assert not out.exists()
+    # roadload's own --seed/--end and the same option after --: which one? refused
+    r = cli("-q", "run", cfg, "--out", out, "--seed", "7", "--", "--seed", "3")
+    one_line_error(r, "--seed", "given twice")
+    assert not out.exists()
+    r = cli("-q", "run", cfg, "--out", out, "--end", "50", "--", "--end", "60")
+    one_line_error(r, "--end", "given twice")
+    assert not out.exists()
     # a value SUMO reads only when it loads: its message when the simulation starts
     r = cli("-q", "run", cfg, "--out", out, "--", "--time-to-teleport", "soon")
     one_line_error(r, "SUMO", "soon")

@@ -141,7 +141,11 @@ def main(options) -> int:
         trace.append(fig_vehicle)
     if options.end is not None and not options.end > 0:
         raise UserError(f"--end must be positive, got {options.end}")
-    check_sumo_options(getattr(options, "sumo_args", ()))
+    # an option given both as roadload's own flag and after -- would be SUMO's last word
+    twice = {name: f"given twice: roadload run's own --{name} sets it (give one)"
+             for name, value in (("seed", options.seed), ("end", options.end))
+             if value is not None}
+    check_sumo_options(getattr(options, "sumo_args", ()), own=twice)
     gui = _Gui(options, cfg) if options.gui or options.gui_screenshots else None
     ropts = RunOptions(config=cfg, end_s=options.end, seed=options.seed, settings=settings,
                        wind_speed_mps=options.wind_speed_mps,
