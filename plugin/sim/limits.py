@@ -34,10 +34,15 @@ air density, the surface's rolling factor). The caps are aimed at
 (1 − :data:`LIMIT_MARGIN`) of the limits, so that the step's energy accounting and
 SUMO's own MMPEVEM (its ρ = 1.204 kg/m³, its slope) see the vehicle within them.
 
-Only the vehicles whose limit can bind are looked at closely: a first pass takes the
-steepest grade of each vehicle's lane; the vehicles for which even that leaves the
-drivetrain above ``accel`` need nothing (no call into SUMO). Nor does a vehicle whose
-``accel`` in SUMO is at most 0.01 % below its new limit (one waiting on a hill).
+Only the vehicles whose limit can bind are looked at closely: a first pass
+(:func:`roadload.sim.loops.drivetrain_screen`) takes the steepest grade of any lane of
+each vehicle's edge (and past their ends, near them); the vehicles for which even that
+leaves the drivetrain above ``accel`` need nothing (no call into SUMO). For the others
+the lane and lane position are read from SUMO, not taken from the listener, which
+follows most vehicles' lanes between lane ends and reads the traced ones every step:
+so the caps (:func:`roadload.sim.loops.drivetrain_caps`), and the traffic, do not
+depend on ``--trace``. No call is made for a vehicle whose ``accel`` in SUMO is at most
+0.01 % below its new limit (one waiting on a hill).
 """
 
 from __future__ import annotations
@@ -322,12 +327,10 @@ class DrivetrainLimiter:
                 free_a.append(float(ceiling[vtype[row]]))
         if unhold:
             adapter.release_speeds(self.conn, unhold)
-        if set_ids:
-            adapter.set_accels(self.conn, set_ids, set_a)
+        if set_ids or free_ids:  # the new caps and the vTypes' accel back, in one call
+            adapter.set_accels(self.conn, set_ids + free_ids, set_a + free_a)
         if hold_ids:
             adapter.hold_speeds(self.conn, hold_ids, hold_v)
-        if free_ids:
-            adapter.set_accels(self.conn, free_ids, free_a)
         self.calls += len(unhold) + len(set_ids) + len(hold_ids) + len(free_ids)
 
     def summary(self) -> dict:

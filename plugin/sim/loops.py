@@ -3,8 +3,10 @@
 The loops here are plain Python over arrays (no numba import), written so that numba
 compiles them as they are: the lane tracking of ``lane_reads="on-change"``
 (:func:`advance_positions`, :func:`strays`, :func:`check_rereads`), the compute set's
-rows (:func:`move_rows`), the departures (:func:`open_join`) and the FCD replay's row
-flags (:func:`fcd_row_flags`). Each rule is written once, here:
+rows (:func:`move_rows`), the departures (:func:`open_join`), the FCD replay's row
+flags (:func:`fcd_row_flags`) and the drivetrain limiter's two passes
+(:func:`drivetrain_screen`, :func:`drivetrain_caps`, on
+:func:`roadload.physics.limits.accel_cap`). Each rule is written once, here:
 
 - :class:`roadload.sim.listener.CompiledStepper` runs them compiled (:func:`load`);
 - :class:`roadload.sim.listener.NumpyStepper` (``fused=False``, or no compiled loops
