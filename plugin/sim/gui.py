@@ -35,6 +35,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from roadload.errors import UserError
 from roadload.sim import adapter
 
 log = logging.getLogger(__name__)
@@ -158,8 +159,12 @@ def show_edges(net_file, edgedata: Path, edges: dict, work_dir: Path, *,
         return
     args += ["--start", "--end", str(SNAPSHOT_TRIES), "--delay", str(SNAPSHOT_DELAY_MS)]
     shot = adapter.show_in_gui(args, until_png=[f for f, _ in tries])
-    Path(snapshot).parent.mkdir(parents=True, exist_ok=True)
-    shutil.move(shot, snapshot)
+    try:
+        Path(snapshot).parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(shot, snapshot)
+    except OSError as exc:
+        raise UserError(f"cannot write the edges' screenshot {snapshot}: "
+                        f"{exc.strerror or exc}") from None
 
 
 class VehicleColours:
