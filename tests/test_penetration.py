@@ -64,6 +64,15 @@ def test_a_configuration_without_ev_trips_is_refused(tmp_path, capsys):
     assert not out.exists()
 
 
+def test_a_malformed_or_missing_route_file_is_one_message_with_its_place(tmp_path):
+    bad = tmp_path / "bad.rou.xml"
+    bad.write_text('<routes>\n<vehicle id="a" type="x">\n</routes>\n')
+    with pytest.raises(UserError, match=r"bad\.rou\.xml:3: malformed XML: mismatched tag"):
+        route_file_evs([bad], lambda t: True)
+    with pytest.raises(UserError, match=r"none\.rou\.xml: cannot read route file"):
+        route_file_evs([tmp_path / "none.rou.xml"], lambda t: True)
+
+
 # ------------------------------------------------------------------ choosing the vehicles
 def test_the_chosen_share_is_exact_nested_and_seeded():
     files = read_sumocfg(TEST_CFG)

@@ -56,6 +56,7 @@ from pathlib import Path
 import numpy as np
 
 from roadload.errors import UserError
+from roadload.io.vtypes import parse_xml_file
 
 log = logging.getLogger(__name__)
 
@@ -97,17 +98,7 @@ def route_file_evs(paths, is_electric) -> tuple[list[str], int, set]:
                 found.append((name, attrs.get("id", ""), attrs.get("type", "DEFAULT_VEHTYPE")))
 
         parser.StartElementHandler = start
-        try:
-            if path.suffix == ".gz":
-                import gzip
-
-                with gzip.open(path, "rb") as f:
-                    parser.ParseFile(f)
-            else:
-                with open(path, "rb") as f:
-                    parser.ParseFile(f)
-        except xml.parsers.expat.ExpatError as exc:
-            raise UserError(f"malformed XML: {exc}", where=str(path)) from None
+        parse_xml_file(path, parser, "route file")
         for kind, vid, vtype in found:
             if is_electric(vtype):
                 types.add(vtype)

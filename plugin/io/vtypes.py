@@ -517,6 +517,21 @@ def _open(path: Path):
     return open(path, "rb")
 
 
+def parse_xml_file(path, parser, what: str = "file") -> None:
+    """Stream a SUMO XML file (``.xml`` or ``.xml.gz``) through an expat ``parser``;
+    a malformed file or one that cannot be read is a :class:`UserError` with the place
+    (line and column). ``what`` names the file in the message ("vehicle file", ...)."""
+    path = Path(path)
+    try:
+        with _open(path) as fh:
+            parser.ParseFile(fh)
+    except xml.parsers.expat.ExpatError as exc:
+        raise UserError(f"malformed XML: {xml.parsers.expat.ErrorString(exc.code)} "
+                        f"(column {exc.offset + 1})", where=f"{path}:{exc.lineno}") from None
+    except (OSError, EOFError) as exc:
+        raise UserError(f"cannot read {what}: {exc}", where=str(path)) from None
+
+
 def read_vtypes(path, *, require: bool = True) -> dict[str, VTypeDef]:
     """All ``<vType>`` elements of a SUMO XML file (routes or additional), in order.
 
@@ -574,14 +589,7 @@ def read_vtypes(path, *, require: bool = True) -> dict[str, VTypeDef]:
 
     parser.StartElementHandler = start
     parser.EndElementHandler = end
-    try:
-        with _open(path) as fh:
-            parser.ParseFile(fh)
-    except xml.parsers.expat.ExpatError as exc:
-        raise UserError(f"malformed XML: {xml.parsers.expat.ErrorString(exc.code)} "
-                        f"(column {exc.offset + 1})", where=f"{path}:{exc.lineno}") from None
-    except (OSError, EOFError) as exc:
-        raise UserError(f"cannot read vehicle file: {exc}", where=str(path)) from None
+    parse_xml_file(path, parser, "vehicle file")
     if not found and require:
         raise UserError("no <vType> in this file", where=str(path))
     return found
