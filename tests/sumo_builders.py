@@ -129,8 +129,19 @@ def cli(*args, timeout_s: float = 120):
                           capture_output=True, text=True, timeout=timeout_s)
 
 
-HILLTOWN_TEST = (Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
-                 / "hilltown_test.sumocfg")
+#: The built-in hilltown scenario's folder and its short test configuration.
+HILLTOWN = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+HILLTOWN_TEST = HILLTOWN / "hilltown_test.sumocfg"
+
+
+def run_cli(args, capsys):
+    """``roadload ARGS`` in this process (``roadload.cli.main.main``): (exit code,
+    stdout, stderr), read through pytest's ``capsys``."""
+    from roadload.cli import main as cli_main
+
+    code = cli_main.main(args)
+    out, err = capsys.readouterr()
+    return code, out, err
 
 
 def windy_hilltown_books():

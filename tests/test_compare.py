@@ -23,14 +23,9 @@ from roadload.compare.statistics import mark_paired, t_interval
 from roadload.errors import UserError
 from roadload.io.sumo_tools import binary
 
-HILLTOWN = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
-TEST_CFG = HILLTOWN / "hilltown_test.sumocfg"
+from sumo_builders import HILLTOWN, HILLTOWN_TEST, run_cli
 
-
-def run_cli(args, capsys):
-    code = cli.main(args)
-    out, err = capsys.readouterr()
-    return code, out, err
+TEST_CFG = HILLTOWN_TEST
 
 
 # ------------------------------------------------------------------ bad input, before any run

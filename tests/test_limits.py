@@ -16,6 +16,7 @@ import pytest
 
 from roadload.physics import limits
 from roadload.physics.drivetrain import DrivetrainArrays, drivetrain_power
+from sumo_builders import HILLTOWN
 
 G = 9.80665
 
@@ -395,7 +396,7 @@ def _id3_ev_car(path: Path, root: str) -> Path:
     vt.set("accel", "2.6")
     vt.set("maxSpeed", "29")
     path.write_text(f"<{root}>\n" + ET.tostring(vt, encoding="unicode") + f"\n</{root}>\n")
-    return Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
+    return HILLTOWN
 
 
 def test_compare_passes_the_mode_to_its_runs_and_reports_it(tmp_path):

@@ -28,14 +28,9 @@ from roadload.routing import router as routing
 from roadload.routing.search import DestinationTrees
 from roadload.sim.runner import RunOptions, VTypeCatalog, read_sumocfg, run
 
-HILLTOWN = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "hilltown"
-TEST_CFG = HILLTOWN / "hilltown_test.sumocfg"
+from sumo_builders import HILLTOWN, HILLTOWN_TEST, run_cli
 
-
-def run_cli(args, capsys):
-    code = cli.main(args)
-    out, err = capsys.readouterr()
-    return code, out, err
+TEST_CFG = HILLTOWN_TEST
 
 
 def _vtype_only_config(tmp_path: Path) -> Path:
