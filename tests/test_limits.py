@@ -107,7 +107,7 @@ def test_vectorised_equals_one_vehicle_at_a_time():
     for climb in (False, True):
         a = limits.max_acceleration(v0, *args, exact_climb=climb)
         assert limits.within_limits(a, v0, *args[:-1], exact_climb=climb).all()
-        bound = limits.limited(a, args[-1]) & (a > -v0 / 0.5)
+        bound = (a < args[-1]) & (a > -v0 / 0.5)
         assert bound.sum() > 20
         assert not limits.within_limits(a + 1e-9, v0, *args[:-1], exact_climb=climb)[bound].any()
 

@@ -225,8 +225,3 @@ def max_acceleration(speed_mps, sin_grade, cos_grade, dt_s, mass_kg, inertial_ma
             v0, sin_g, cos_g, [dt] * len(v0), m, m_i, c_rr, k, f_max, p_max, top)],
             dtype=float).reshape(shape)
     return out if shape else float(out)
-
-
-def limited(max_accel_mps2, ceiling_mps2) -> np.ndarray:
-    """Which vehicles the drivetrain limits below SUMO's own ceiling (need a call). [bool]"""
-    return np.asarray(max_accel_mps2) < np.asarray(ceiling_mps2)
