@@ -595,9 +595,12 @@ class RoadLoadListener(EnergyBook):
 
     def _keep_step_state(self, st, code, pos_m, on_change: bool) -> None:
         """Leave the step's speeds, lanes and positions in the compute set's columns for
-        :meth:`step_state` (with ``"on-change"`` the lane columns are already the step's)."""
+        :meth:`step_state` (with ``"on-change"`` the lane columns are already the step's,
+        and where the acceleration came from the speeds both steppers have set the speeds
+        already)."""
         cs = self._cs
-        cs.col("last_speed")[:] = st.speed_mps
+        if st.accel_mps2 is not None:  # SUMO's acceleration: the speeds were not kept
+            cs.col("last_speed")[:] = st.speed_mps
         if not on_change:
             cs.col("lane_code")[:] = code
             if pos_m is not None:
