@@ -160,7 +160,6 @@ def assert_same(ref: EnergyBook, cmp_: EnergyBook):
         assert_allclose(getattr(cmp_.edges, name), getattr(ref.edges, name), rtol=RTOL,
                         atol=1e-9)
     assert_array_equal(cmp_.edges.traversals, ref.edges.traversals)
-    assert_allclose(cmp_._z_prev, ref._z_prev, rtol=RTOL, atol=1e-12)
     assert cmp_.depletions == ref.depletions
     tr, tc = ref.traces(), cmp_.traces()
     assert tc["vehicle_id"] == tr["vehicle_id"] and tc["lane_id"] == tr["lane_id"]
@@ -240,14 +239,26 @@ def test_advance_and_reread_checks_match_the_listener_rules(tracking):
     moved = want & (code == 2) & (p > 10.0) & (p - 10.0 < end_by_code[3])
     exp_code = np.where(moved, 3, code)
     exp_pos = np.where(moved, p - 10.0, p)
-    check = (want & ~moved) | traced
+    # on lanes 0 and 3 (one of several lanes of their edge) also read where the next
+    # step can reach the end, at most (v + accel·Δt)·Δt further: on lane 3 also right
+    # after the move onto it
+    ahead = np.array([True, False, False, True])
+    vtype, accel = rng.integers(0, 2, n), np.array([1.0, 3.0])
+    early = ~(want & ~moved) & np.append(ahead, False)[exp_code] & (
+        exp_pos + (speed + accel[vtype]) * 1.0 >= end_by_code[exp_code])
+    check = (want & ~moved) | traced | early
+    assert 0 < early[code == 0].sum() < ((code == 0) & ~want).sum()
+    pos[3], code[3], speed[3] = 9.9, 2, 95.0  # moved onto lane 3 within reach of its end
+    p, exp_pos[3], exp_code[3] = pos + speed * 1.0, 94.9, 3
+    early[3] = check[3] = moved[3] = True
+    end[3] = end_by_code[2]
     rotating = np.zeros(n, dtype=bool)
     rotating[first::LANE_CHECK_EVERY] = True
     assert moved[0] and not moved[1] and not moved[2] and check[1] and check[2]
     out, out_check = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
     k, k_check, n_moved = fused.advance_positions(
-        pos, speed, 1.0, code, end, successor, length, end_by_code, first,
-        LANE_CHECK_EVERY, traced, True, out, out_check)
+        pos, speed, 1.0, code, end, successor, length, end_by_code, ahead, vtype, accel,
+        first, LANE_CHECK_EVERY, traced, True, out, out_check)
     assert n_moved == moved.sum()
     assert_array_equal(pos, exp_pos)
     assert_array_equal(code, exp_code)
@@ -320,7 +331,8 @@ def test_departures_open_and_join_as_the_numpy_path_does(seen, fused):
     if seen:
         z = np.empty(3)
         fused.elevations(code, pos, ref._lane_rows, ref._piece_rows, z)
-        t.z_prev_m[slots] = z
+        t.z_prev_m[slots], t.pos_prev_m[slots] = z, pos
+        t.lane[slots] = t.climb_lane[slots] = code
     # the compiled pass: the reader writes speeds and places into the next rows
     # (StateReader.depart_into), open_join completes them, the listener sets the traced
     t, c = tables[1], sets[1]

@@ -40,7 +40,8 @@ VEHICLE_COLUMNS = (
     "distance_m", "driving_s", "battery_wh", "traction_wh", "regen_wh", "aux_wh",
     "friction_brake_wh", "wheel_wh", "roll_wh", "grade_wh", "aero_wh", "inertia_wh",
     "wh_per_km", "initial_charge_wh", "charge_end_wh", "soc_end", "steps", "slip_steps",
-    "teleports", "depleted", "depleted_time_s", "depleted_edge", "depleted_pos_m",
+    "teleports", "climb_not_driven_m", "depleted", "depleted_time_s", "depleted_edge",
+    "depleted_pos_m",
 )
 
 #: Per-vehicle columns of a run with MMPEVEM vehicles, after :data:`VEHICLE_COLUMNS`
@@ -114,7 +115,7 @@ def vehicle_table(meta: list[dict], totals: dict, edge_ids, end_time_s: float,
     t["initial_charge_wh"] = totals["initial_charge_wh"]
     t["charge_end_wh"] = totals["charge_wh"]
     t["soc_end"] = totals["charge_wh"] / totals["capacity_wh"]
-    for name in ("steps", "slip_steps", "teleports"):
+    for name in ("steps", "slip_steps", "teleports", "climb_not_driven_m"):
         t[name] = totals[name]
     t["depleted"] = totals["depleted"].astype(bool)
     t["depleted_time_s"] = totals["depleted_time_s"]

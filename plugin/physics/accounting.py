@@ -33,6 +33,10 @@ ENERGY_FIELDS = (
     "roll_j", "grade_j", "aero_j", "inertia_j",
     "distance_m",        # distance driven (Σ v·Δt; a teleport's jump is not in it)
     "driving_s",         # time in steps that were counted
+    # height SUMO moved the vehicle by without its driving along a lane (a lane change
+    # onto a lane of another height, a position past a lane's end carried onto the next
+    # lane), not charged as a climb (roadload.physics.tables.climb_start) [m]
+    "climb_not_driven_m",
     # MMPEVEM drivetrains (roadload.physics.drivetrain.DrivetrainPower; 0 for the others)
     "motor_loss_j",      # motor + inverter loss (the loss map)
     "gear_loss_j",       # gearbox loss
@@ -51,9 +55,14 @@ DRIVETRAIN_COUNTS = COUNT_FIELDS[-6:]
 #: Per-slot state besides the accumulators (float, then int).
 STATE_FIELDS = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
                 "depleted_pos_m",
-                "z_prev_m")  # road elevation under the vehicle at its last step seen (NaN: unknown)
+                "z_prev_m",  # road elevation under the vehicle at its last step seen (NaN: unknown)
+                "pos_prev_m")  # ... and its lane position there [m]
 INT_STATE_FIELDS = ("depleted_edge", "edge",
-                    "piece")  # the lane-index piece of its last compiled lookup (a hint; −1: none)
+                    "piece",  # the lane-index piece of its last compiled lookup (a hint; −1: none)
+                    "lane",  # the lane code of its last step seen (−1: unknown)
+                    # ... and the lane whose elevation its climbs are taken on: the one it
+                    # entered its edge on (roadload.physics.tables.climb_start)
+                    "climb_lane")
 #: Column order of :attr:`SlotTable.floats` and :attr:`SlotTable.ints`: the fields every
 #: counted step updates first (:data:`HOT_FLOATS` floats, two cache lines; :data:`HOT_INTS`
 #: ints, one), the others (depletion, MMPEVEM drivetrains, the charge at departure) and
@@ -62,19 +71,19 @@ INT_STATE_FIELDS = ("depleted_edge", "edge",
 FLOAT_COLUMNS = (
     "battery_j", "traction_j", "regen_j", "aux_j", "friction_brake_j", "wheel_j", "roll_j",
     "grade_j", "aero_j", "inertia_j", "distance_m", "driving_s", "charge_wh", "capacity_wh",
-    "z_prev_m",
+    "z_prev_m", "pos_prev_m",
     "initial_charge_wh", "depleted_time_s", "depleted_pos_m", "motor_loss_j", "gear_loss_j",
-    "battery_loss_j", "traction_deficit_j", "_pad_0", "_pad_1")
-INT_COLUMNS = ("steps", "slip_steps", "edge", "piece",
+    "battery_loss_j", "traction_deficit_j", "climb_not_driven_m")
+INT_COLUMNS = ("steps", "slip_steps", "edge", "piece", "lane", "climb_lane",
                "teleports", "depleted_edge", "torque_limit_steps", "power_limit_steps",
                "recuperation_torque_limit_steps", "recuperation_power_limit_steps",
                "loss_map_undefined_steps", "sumo_nan_steps")
-HOT_FLOATS, HOT_INTS = 15, 4
+HOT_FLOATS, HOT_INTS = 16, 6
 #: The fields of a slot's totals, in the reports' order.
-TOTAL_FIELDS = ENERGY_FIELDS + STATE_FIELDS[:-1] + COUNT_FIELDS + INT_STATE_FIELDS[:1]
-assert sorted(FLOAT_COLUMNS[:-2]) == sorted(ENERGY_FIELDS + STATE_FIELDS)
+TOTAL_FIELDS = ENERGY_FIELDS + STATE_FIELDS[:-2] + COUNT_FIELDS + INT_STATE_FIELDS[:1]
+assert sorted(FLOAT_COLUMNS) == sorted(ENERGY_FIELDS + STATE_FIELDS)
 assert sorted(INT_COLUMNS) == sorted(COUNT_FIELDS + INT_STATE_FIELDS)
-assert (len(FLOAT_COLUMNS) * 8) % 64 == 0 and HOT_FLOATS <= 16 and HOT_INTS <= 4
+assert (len(FLOAT_COLUMNS) * 8) % 64 == 0 and HOT_FLOATS <= 16 and HOT_INTS <= 8
 
 
 class SlotTable:

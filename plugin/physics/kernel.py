@@ -171,10 +171,12 @@ CORE_DIGEST = hashlib.sha256("".join(inspect.getsource(m) for m in (
         "roll_j", "grade_j", "aero_j", "inertia_j", "distance_m", "driving_s",
         "charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
         "depleted_pos_m", "z_prev_m"))
+_POS_PREV, _NOT_DRIVEN = (FLOAT_COLUMNS.index(c) for c in ("pos_prev_m", "climb_not_driven_m"))
 (_MOTOR_LOSS, _GEAR_LOSS, _BATTERY_LOSS, _DEFICIT) = (FLOAT_COLUMNS.index(c) for c in (
     "motor_loss_j", "gear_loss_j", "battery_loss_j", "traction_deficit_j"))
-_STEPS, _SLIPS, _DEPL_EDGE, _EDGE, _PIECE = (INT_COLUMNS.index(c) for c in (
-    "steps", "slip_steps", "depleted_edge", "edge", "piece"))
+_STEPS, _SLIPS, _DEPL_EDGE, _EDGE, _PIECE, _LANE, _CLIMB_LANE = (
+    INT_COLUMNS.index(c) for c in ("steps", "slip_steps", "depleted_edge", "edge", "piece",
+                                   "lane", "climb_lane"))
 _TORQUE_LIM, _POWER_LIM, _REC_TORQUE_LIM, _REC_POWER_LIM, _MAP_UNDEF, _SUMO_NAN = (
     INT_COLUMNS.index(c) for c in (
         "torque_limit_steps", "power_limit_steps", "recuperation_torque_limit_steps",
@@ -187,7 +189,11 @@ _E_BATTERY, _E_WHEEL, _E_DISTANCE, _E_TIME = (EdgeTable.COLUMNS.index(c) for c i
 
 
 #: :func:`roadload.physics.tables.road_at` compiled: the road under one vehicle.
-road_at = _road_at = _jit(tables.road_at)
+#: ... and :func:`roadload.physics.tables.climb_start` (which calls it): where a step's
+#: climb starts.
+_road_tables = compile_functions(tables, ("road_at", "climb_start"))
+road_at = _road_at = _road_tables.road_at
+_climb_start = _road_tables.climb_start
 
 
 @_jit
@@ -210,8 +216,9 @@ def _step_account(digest=CORE_DIGEST):
             # the vTypes' parameters (tables.type_columns, TYPE_COLUMNS) and the
             # MMPEVEM loss maps (roadload.physics.drivetrain.MapStack's arrays)
             tp, drive_code, map_n, map_n_len, map_m, map_m_len, map_loss,
-            # the lanes and the lane index's pieces (tables.lane_rows, tables.piece_rows)
-            lanes, pieces,
+            # the lanes and the lane index's pieces (tables.lane_rows, tables.piece_rows),
+            # and each lane's single successor (−1: none or several)
+            lanes, pieces, successor,
             # per slot: roadload.physics.accounting.SlotTable's rows (with the elevation
             # at the previous step)
             sf, si, depleted,
@@ -291,9 +298,24 @@ def _step_account(digest=CORE_DIGEST):
                 sg = sin_in[i]
                 cg = cos_in[i]
             climb = np.nan
-            if exact_climb:
-                climb = z - sf[s, _Z_PREV]
-                sf[s, _Z_PREV] = z
+            if exact_climb:  # m·g·Δz on the vehicle's climb lane (tables.climb_start)
+                z_from = sf[s, _Z_PREV]
+                cl = si[s, _CLIMB_LANE]
+                if not (0 <= c < n_lanes and 0 <= cl < n_lanes
+                        and lanes[c, L_EDGE] == lanes[cl, L_EDGE]):  # a new edge
+                    z_from, cl = _climb_start(c, pos[i], si[s, _LANE], sf[s, _POS_PREV],
+                                              z_from, cl, lanes, pieces, successor)
+                    jump = z_from - sf[s, _Z_PREV]
+                    if jump == jump:  # (not NaN) the height not driven
+                        sf[s, _NOT_DRIVEN] += jump
+                    si[s, _CLIMB_LANE] = cl
+                z_climb = z
+                if cl != c:
+                    z_climb = _road_at(cl, pos[i], lanes, pieces, -1)[3]
+                climb = z_climb - z_from
+                sf[s, _Z_PREV] = z_climb
+                sf[s, _POS_PREV] = pos[i]
+                si[s, _LANE] = c
                 if not np.isfinite(climb):  # no elevation before or now: the step's grade
                     climb = (sg * v) * dt
             climb_out[i] = climb

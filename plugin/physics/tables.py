@@ -137,6 +137,60 @@ def road_at(c, pos, lanes, pieces, hint):
     return pieces[j, P_SIN], pieces[j, P_COS], kappa, z, lo - 1
 
 
+#: A lane position past its lane's end by more than this counts as past it
+#: (:func:`climb_start`). [m]
+PAST_END_M = 1e-9
+
+
+def climb_start(c, pos, lane_prev, pos_prev, z_prev, climb_lane, lanes, pieces, successor):
+    """Where the climb of a step starts, for a vehicle on lane code ``c`` at lane
+    position ``pos`` that is on another edge than its ``climb_lane`` (the exact climb,
+    m·g·Δz, ``exact_climb``). Returns (z_from [m], the vehicle's new climb lane).
+
+    A vehicle's climbs along an edge are taken on one lane, its climb lane: the lane it
+    entered the edge on (:meth:`roadload.sim.book.EnergyBook.account` and
+    :func:`roadload.physics.kernel.step_account` keep it while the vehicle is on that
+    edge). ``z_prev`` is the climb lane's elevation at the vehicle's last step seen, on
+    lane ``lane_prev`` at ``pos_prev``. A lane change on an edge therefore changes no
+    height: the lanes of one edge may differ in height (a DEM sampled lane by lane),
+    and SUMO's lane change is a jump sideways, not a drive. Where the vehicle leaves
+    the edge, the climb starts from where it really was:
+
+    - the elevation of ``lane_prev`` at ``pos_prev``: the height between that and
+      ``z_prev`` (its lane changes on the edge) is not driven;
+    - past the end of ``lane_prev`` (SUMO lets a vehicle that changes lane at a
+      standstill onto a shorter lane keep its position; the lane index reads the lane's
+      end there): the new climb lane's elevation that far into it (the vehicle jumped
+      that far along the road), when the vehicle is at least that far along it now.
+
+    The new climb lane is the lane the vehicle drove into: ``lane_prev``'s single
+    successor (``successor``, per lane code; −1: none or several) where that is on the
+    new edge (SUMO may change lanes in the step it enters an edge), else ``c``. Where
+    ``lane_prev`` is unknown, or on the same edge as ``c`` (the first step after the
+    vehicle was seen: insertion, the end of a teleport), the climb starts at ``z_prev``
+    on ``lane_prev``. The height z_from − ``z_prev`` is not charged (a teleport's jump
+    is not either). Plain Python that numba compiles as it is, on :func:`lane_rows` and
+    :func:`piece_rows`. [m]"""
+    n = lanes.shape[0]
+    if c < 0 or c >= n:
+        return z_prev, -1
+    if lane_prev < 0 or lane_prev >= n or not z_prev == z_prev:
+        return z_prev, c
+    if lanes[c, L_EDGE] == lanes[lane_prev, L_EDGE]:
+        return z_prev, lane_prev
+    nxt = successor[lane_prev]
+    new = c
+    if 0 <= nxt < n and nxt != c and lanes[nxt, L_EDGE] == lanes[c, L_EDGE]:
+        new = nxt
+    gf_prev = lanes[lane_prev, L_GEOMETRY]
+    past = (pos_prev * gf_prev - lanes[lane_prev, L_SHAPE_LENGTH]) / gf_prev  # [m]
+    if past > PAST_END_M and past <= pos:
+        return road_at(new, past, lanes, pieces, -1)[3], new
+    if lane_prev == climb_lane:
+        return z_prev, new
+    return road_at(lane_prev, pos_prev, lanes, pieces, -1)[3], new
+
+
 #: Columns of the step's settings (:func:`step_settings`), one float64 array that
 #: :func:`roadload.physics.kernel.step_account` reads: the step length [s], g [m/s²],
 #: ½ρ [kg/m³]; then flags (1.0 / 0.0): cos θ on rolling, SUMO's integration rule, the

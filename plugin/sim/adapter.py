@@ -638,6 +638,12 @@ class StateReader:
         lane_ids, pos = self.places(ids)
         return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, len(ids)), pos
 
+    def vtype_accels(self, type_ids) -> np.ndarray:
+        """SUMO's ``accel`` of each vType (the most its car-following model may gain in
+        speed per second). [m/s²]"""
+        get = self.conn.api.vehicletype.getAccel
+        return np.array([float(get(t)) for t in type_ids])
+
     def places(self, ids) -> tuple[list, np.ndarray]:
         """Lane id and lane position of ``ids`` (direct getters, with either backend). [m]"""
         return list(map(self._lane_id, ids)), self.positions(ids)

@@ -214,11 +214,16 @@ class EnergyBook:
         return self._types[type_id]
 
     # ------------------------------------------------------------ slots
-    @property
-    def _z_prev(self) -> np.ndarray:
-        """Road elevation under each slot's vehicle at its last step seen (NaN: unknown;
-        a column of the slot table). [m]"""
-        return self.table.z_prev_m
+    def _set_places(self, slots, lane_code, pos_m, z_m) -> None:
+        """Where each slot's vehicle was seen in a step that is not charged (insertion,
+        teleport end), from which its next step's climb starts: lane code (also its
+        climb lane, :func:`roadload.physics.tables.climb_start`), lane position [m] and
+        the road's elevation there [m] (NaN: unknown)."""
+        t = self.table
+        t.z_prev_m[slots] = z_m
+        t.pos_prev_m[slots] = pos_m
+        t.lane[slots] = lane_code
+        t.climb_lane[slots] = lane_code
 
     def _ensure_capacity(self) -> None:
         cap = self.table.capacity
@@ -334,7 +339,7 @@ class EnergyBook:
 
     def lost(self, slots) -> None:
         """Vehicles whose place is no longer followed (a teleport began)."""
-        self._z_prev[np.asarray(slots, dtype=np.int64)] = np.nan
+        self._set_places(np.asarray(slots, dtype=np.int64), -1, np.nan, np.nan)
 
     def gather(self, slots) -> VehicleArrays:
         """Parameters of the vehicles in ``slots`` (for :meth:`account`)."""
@@ -390,7 +395,7 @@ class EnergyBook:
             p_slots, p_code, p_pos = self._take_pending()
             both = self.lanes.lookup(np.concatenate([code, p_code]),
                                      np.concatenate([pos_m, p_pos]))
-            self._z_prev[p_slots] = both.elevation_m[n:]
+            self._set_places(p_slots, p_code, p_pos, both.elevation_m[n:])
             road = type(both)(*(a[:n] for a in both))
         else:
             road = self.lanes.lookup(code, pos_m)
@@ -399,9 +404,7 @@ class EnergyBook:
         head, cross = self._wind(angle_deg)
         climb = None
         if self.exact_climb and not flat:
-            z = road.elevation_m
-            climb = z - self._z_prev[slots]
-            self._z_prev[slots] = z
+            climb = self._climbs(slots, code, pos_m, road.elevation_m)
             unknown = ~np.isfinite(climb)
             if unknown.any():  # no elevation before or now: the grade of the step
                 v_eval = step_kinematics(speed_mps, accel_mps2, self.dt_s, self.settings.rule)[0]
@@ -457,6 +460,53 @@ class EnergyBook:
     def _flat_road(n: int) -> _FlatRoad:
         zero = np.zeros(n)
         return _FlatRoad(zero, zero, np.ones(n), zero, np.full(n, np.nan))
+
+    def _climbs(self, slots, code, pos_m, z) -> np.ndarray:
+        """Each vehicle's climb in this step [m], on its climb lane (the lane it entered
+        its edge on), from where the climb starts: what
+        :func:`roadload.physics.kernel.step_account` does, with
+        :func:`roadload.physics.tables.climb_start` for the vehicles on a new edge (and
+        the height they did not drive added to ``climb_not_driven_m``). ``z``: the
+        elevation under each vehicle on its lane. [m]"""
+        t = self.table
+        z_from = t.z_prev_m[slots]
+        climb_lane = t.climb_lane[slots]
+        edge = self.edge_codes.lane_edge
+        known = (code >= 0) & (climb_lane >= 0)
+        same = known & (edge[np.maximum(code, 0)] == edge[np.maximum(climb_lane, 0)])
+        new = np.flatnonzero(~same)
+        if new.size:
+            lanes, pieces = self.road_tables()
+            succ = self._successors()
+            for i in new.tolist():
+                s = slots[i]
+                z_from[i], climb_lane[i] = tables.climb_start(
+                    int(code[i]), float(pos_m[i]), int(t.lane[s]), float(t.pos_prev_m[s]),
+                    float(z_from[i]), int(climb_lane[i]), lanes, pieces, succ)
+            jump = z_from[new] - t.z_prev_m[slots[new]]
+            ok = np.isfinite(jump)
+            t.climb_not_driven_m[slots[new[ok]]] += jump[ok]
+            t.climb_lane[slots[new]] = climb_lane[new]
+        z_climb = z.copy()
+        other = np.flatnonzero(climb_lane != code)
+        if other.size:
+            z_climb[other] = self.lanes.lookup(climb_lane[other], pos_m[other]).elevation_m
+        climb = z_climb - z_from
+        t.z_prev_m[slots] = z_climb
+        t.pos_prev_m[slots] = pos_m
+        t.lane[slots] = code
+        return climb
+
+    def _successors(self) -> np.ndarray:
+        """Each lane code's single successor (−1: none or several;
+        :attr:`roadload.elevation.lane_index.LaneIndex.successor_code`)."""
+        succ = getattr(self, "_succ", None)
+        if succ is None:
+            n = len(self.edge_codes.lane_edge)
+            succ = getattr(self.lanes, "successor_code", None)
+            succ = np.full(n, -1, np.int64) if succ is None else succ
+            self._succ = succ = np.ascontiguousarray(succ, dtype=np.int64)
+        return succ
 
     def _take_pending(self):
         """(slots, lane codes, positions) of the seen_at calls since the last step."""
@@ -550,7 +600,8 @@ class EnergyBook:
             return cached[2]
         tp, drive = self._types_for_kernel()
         args = (tp, drive, *(np.ascontiguousarray(a) for a in self._maps), self._lane_rows,
-                self._piece_rows, t.floats, t.ints, t.depleted, e.floats, e.traversals)
+                self._piece_rows, self._successors(), t.floats, t.ints, t.depleted, e.floats,
+                e.traversals)
         self._static_args = (t.floats, self._type_arrays, args)
         return args
 
@@ -629,7 +680,7 @@ class EnergyBook:
             p_slots, p_code, p_pos = self._take_pending()
             z = np.empty(p_slots.size)
             k.elevations(p_code, p_pos, self._lane_rows, self._piece_rows, z)
-            self._z_prev[p_slots] = z
+            self._set_places(p_slots, p_code, p_pos, z)
         tracing = trace_idx is not None and len(trace_idx) > 0
         accel_from_speed = accel_mps2 is None
         if tracing:  # the trace rows' acceleration, before the loop moves last_speed

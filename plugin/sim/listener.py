@@ -239,7 +239,8 @@ class NumpyStepper:
         out_check = lis._scratch(n)[1]  # (consumed before the step's accounting uses it)
         k, k_check, n_moved = self.loops.advance_positions(
             pos, speed, lis.dt_s, code, end, lis._next_lane, lis._lane_length,
-            lis._lane_end, first, LANE_CHECK_EVERY,
+            lis._lane_end, lis._ahead, lis._cs.col("vtype"), lis._accels(), first,
+            LANE_CHECK_EVERY,
             traced if traced is not None else lis._no_bool, traced is not None, out,
             out_check)
         lis.lane_predictions += n_moved
@@ -287,7 +288,7 @@ class CompiledStepper(NumpyStepper):
             self.k.elevations(np.asarray(lane_code, dtype=np.int64),
                               np.asarray(pos_m, dtype=float), lis._lane_rows,
                               lis._piece_rows, z)
-            lis._z_prev[np.asarray(slots, dtype=np.int64)] = z
+            lis._set_places(np.asarray(slots, dtype=np.int64), lane_code, pos_m, z)
 
     def depart(self, ids, time_s: float, both) -> None:
         if both or not self.lis._joins_read_places():
@@ -443,6 +444,8 @@ class RoadLoadListener(EnergyBook):
         self._code_edge = np.append(edge, -1)
         self._lane_length = np.ascontiguousarray(length)
         self._next_lane = self._predictable_successors(lanes, edge, length)
+        self._ahead = self._multi_lane(edge, self.exact_climb and self._need_pos)
+        self._type_accel = np.zeros(0)  # SUMO's accel of each vType index [m/s²]
         self.stepper = NumpyStepper(self)
         if fused:
             try:
@@ -478,6 +481,29 @@ class RoadLoadListener(EnergyBook):
         np.maximum.at(hi_se, edge, succ_edge)
         ok = (lo_len == hi_len) & (lo_se == hi_se) & (lo_se >= 0)
         return np.ascontiguousarray(np.where(ok[edge], succ, -1))
+
+    @staticmethod
+    def _multi_lane(edge, climb: bool) -> np.ndarray:
+        """Per lane code, whether its edge has more than one lane (with ``climb``, the
+        exact climb on a network with elevation; else none): there a vehicle's lane is
+        read once more the step before it can reach the edge's end
+        (:func:`roadload.sim.loops.advance_positions`), so that a lane change it made on
+        the edge is seen there, where the lanes' heights are those it changed between
+        (:func:`roadload.physics.tables.climb_start`), and it is followed onto the lane
+        it really takes next."""
+        if not climb or edge.size == 0:
+            return np.zeros(len(edge), dtype=bool)
+        return np.ascontiguousarray(np.bincount(edge)[edge] > 1)
+
+    def _accels(self) -> np.ndarray:
+        """SUMO's ``accel`` of every vType index (:meth:`type_count`), read from SUMO for
+        the vTypes that are new. [m/s²]"""
+        n = self.type_count()
+        if len(self._type_accel) < n:
+            ids = {i: t for t, i in self._types.items() if i is not None}
+            new = self.reader.vtype_accels([ids[i] for i in range(len(self._type_accel), n)])
+            self._type_accel = np.ascontiguousarray(np.append(self._type_accel, new))
+        return self._type_accel
 
     def _close(self, ids, time_s: float, status: str) -> None:
         self._cs.remove(ids)

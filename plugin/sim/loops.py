@@ -41,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from roadload.physics.accounting import FLOAT_COLUMNS
+from roadload.physics.accounting import FLOAT_COLUMNS, INT_COLUMNS
 from roadload.physics.limits import _ok, accel_cap
 from roadload.physics.tables import road_at
 
@@ -65,12 +65,14 @@ SIGNATURES = {
         _F1, _F1, _F1, _F1, _F1,
         # tp, drive_code, map_n, map_n_len, map_m, map_m_len, map_loss
         _F2, _I8, _F2, _I1, _F2, _I1, _F3,
-        # lanes, pieces, sf, si, depleted, ef, e_traversals, climb_out, hits
-        _F2, _F2, _F2, _I2, _B1, _F2, _I1, _F1, _I1]),
+        # lanes, pieces, successor, sf, si, depleted, ef, e_traversals, climb_out, hits
+        _F2, _F2, _I1, _F2, _I2, _B1, _F2, _I1, _F1, _I1]),
     "elevations": ("void", [_I1, _F1, _F2, _F2, _F1]),
     "advance_positions": ("UniTuple(int64, 3)", [
         # pos, speed, dt, code, lane_end, successor, lane_length, end_by_code
         _F1, _F1, "float64", _I1, _F1, _I1, _F1, _F1,
+        # ahead, vtype, accel
+        _B1, _I1, _F1,
         # first_check, every, traced, have_traced, out, out_check
         "int64", "int64", _B1, "boolean", _I1, _I1]),
     "strays": ("int64", [_I1, _F1, _F1, "float64", _I1]),
@@ -107,13 +109,15 @@ FUNCTIONS = ("advance_positions", "strays", "check_rereads", "move_rows", "open_
 #: ... and those of :mod:`roadload.physics.kernel` it gives with them.
 KERNEL_FUNCTIONS = ("step_account", "elevations")
 
-# columns of roadload.physics.accounting.SlotTable's float rows that open_join sets
-_CHARGE, _CAPACITY, _INITIAL, _Z_PREV = (FLOAT_COLUMNS.index(c) for c in (
-    "charge_wh", "capacity_wh", "initial_charge_wh", "z_prev_m"))
+# columns of roadload.physics.accounting.SlotTable's rows that open_join sets
+_CHARGE, _CAPACITY, _INITIAL, _Z_PREV, _POS_PREV = (FLOAT_COLUMNS.index(c) for c in (
+    "charge_wh", "capacity_wh", "initial_charge_wh", "z_prev_m", "pos_prev_m"))
+_LANE, _CLIMB_LANE = INT_COLUMNS.index("lane"), INT_COLUMNS.index("climb_lane")
 
 
 def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
-                      first_check, every, traced, have_traced, out, out_check):
+                      ahead, vtype, accel, first_check, every, traced, have_traced, out,
+                      out_check):
     """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
     crossed into a lane that can only be the next one, and list those whose lane must be
     read again.
@@ -124,11 +128,17 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
     on that successor at ``pos − lane_length[c]`` (SUMO subtracts the same length), unless
     that is past the successor's end too. The lane and position of the other vehicles
     within reach of their lane's end (``pos >= lane_end``) and of the traced ones are
-    read again (``out``); of every ``every``-th from ``first_check`` the position is
-    checked (``out_check``). ``code``, ``pos`` and ``lane_end`` are per vehicle;
-    ``successor``, ``lane_length`` and ``end_by_code`` per lane code (``end_by_code``
-    has a last entry for code −1). Returns (entries written to ``out``, to
-    ``out_check``, vehicles moved on). [m], [m/s], [s]"""
+    read again (``out``), and on a lane marked ``ahead`` (one of several of its edge)
+    also of a vehicle that can reach ``lane_end`` in the next step (at most
+    (v + a·Δt)·Δt further, ``a`` its vType's ``accel``: SUMO's largest speed gain): a
+    lane change it made on that edge is then seen before it leaves the edge, so that
+    its height is not taken for a climb (:func:`roadload.physics.tables.climb_start`)
+    and the vehicle is followed onto the lane it takes next.
+    Of every ``every``-th from ``first_check`` the position is checked (``out_check``).
+    ``code``, ``pos``, ``lane_end`` and ``vtype`` are per vehicle; ``successor``,
+    ``lane_length``, ``end_by_code`` and ``ahead`` per lane code (``end_by_code`` has a
+    last entry for code −1), ``accel`` per vType index. Returns (entries written to
+    ``out``, to ``out_check``, vehicles moved on). [m], [m/s], [s], [m/s²]"""
     k = 0
     k_check = 0
     n_moved = 0
@@ -146,6 +156,10 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
                 lane_end[i] = end_by_code[nxt]
                 n_moved += 1
             else:
+                read = True
+        c = code[i]
+        if not read and 0 <= c < n_lanes and ahead[c]:  # (the lane it was moved on to too)
+            if pos[i] + (speed[i] + accel[vtype[i]] * dt) * dt >= lane_end[i]:
                 read = True
         if read:
             out[k] = i
@@ -221,7 +235,7 @@ def open_join(n_new, slots, tix, n0,
     position and speed, completed (``_ComputeSet.add``: slot, vType, no trace
     flag, and the position from which its lane is read again, ``end_by_code[code]``)
     and, with ``seen``, the road's elevation under it kept as the start of its first
-    counted climb (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
+    counted climb, with its lane and position (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
     positions [m]."""
     for k in range(n_new):
         s = slots[k]
@@ -244,6 +258,8 @@ def open_join(n_new, slots, tix, n0,
         cs_end[j] = end_by_code[c]  # an unknown lane (−1): the last entry
         if seen:
             sf[s, _Z_PREV] = road_at(c, cs_pos[j], lanes, pieces, -1)[3]
+            sf[s, _POS_PREV] = cs_pos[j]
+            si[s, _LANE] = si[s, _CLIMB_LANE] = c
 
 
 def fcd_row_flags(code, t, x, y, v, a, have_xy, dt, slack, n_codes, first, tele):

@@ -9,10 +9,10 @@
         <edge id="n0_1ton1_1" routing_wh="23.540074151215933" energy_wh="23.993713" wh_per_km="199.4292" traversals="4" traveltime="11.700" sampledSeconds="46.80"/>
         <edge id="n0_2ton0_1" routing_wh="24.541371759052936" energy_wh="24.379358" wh_per_km="153.4428" traversals="5" traveltime="12.640" sampledSeconds="63.20"/>
         <edge id="n0_2ton0_3" routing_wh="28.959895486538294" energy_wh="29.121910" wh_per_km="173.5241" traversals="1" traveltime="13.800" sampledSeconds="13.80"/>
-        <edge id="n0_2ton1_2" routing_wh="57.1973723914641" energy_wh="61.506946" wh_per_km="356.5277" traversals="3" traveltime="13.067" sampledSeconds="39.20"/>
+        <edge id="n0_2ton1_2" routing_wh="57.19737239121963" energy_wh="61.506946" wh_per_km="356.5277" traversals="3" traveltime="13.067" sampledSeconds="39.20"/>
         <edge id="n0_3ton0_2" routing_wh="18.51226494756285" energy_wh="18.415057" wh_per_km="109.6493" traversals="6" traveltime="13.600" sampledSeconds="81.60"/>
         <edge id="n0_3ton0_4" routing_wh="4.839303187753876" energy_wh="5.811387" wh_per_km="35.3522" traversals="2" traveltime="14.200" sampledSeconds="28.40"/>
-        <edge id="n0_3ton1_3" routing_wh="14.564821871308656" energy_wh="25.030928" wh_per_km="145.4966" traversals="3" traveltime="16.000" sampledSeconds="48.00"/>
+        <edge id="n0_3ton1_3" routing_wh="14.564821895064492" energy_wh="25.030928" wh_per_km="145.4966" traversals="3" traveltime="16.000" sampledSeconds="48.00"/>
         <edge id="n0_4ton0_3" routing_wh="24.405878532757306" energy_wh="23.336586" wh_per_km="138.4358" traversals="4" traveltime="12.300" sampledSeconds="49.20"/>
         <edge id="n0_4ton0_5" routing_wh="10.151409345534555" energy_wh="9.308936" wh_per_km="58.2473" traversals="3" traveltime="12.867" sampledSeconds="38.60"/>
         <edge id="n0_4ton1_4" routing_wh="43.348259097515864" energy_wh="71.635909" wh_per_km="418.3529" traversals="4" traveltime="16.000" sampledSeconds="64.00"/>
@@ -26,10 +26,10 @@
         <edge id="n1_1ton1_2" routing_wh="15.467293429054637" energy_wh="19.485241" wh_per_km="128.9317" traversals="3" traveltime="15.667" sampledSeconds="47.00"/>
         <edge id="n1_1ton2_1" routing_wh="3.7194846488450883" energy_wh="5.922875" wh_per_km="36.8019" traversals="3" traveltime="19.867" sampledSeconds="59.60"/>
         <edge id="n1_1ton2_2" routing_wh="37.70499907045143" traversals="0" traveltime="19.347"/>
-        <edge id="n1_2ton0_2" routing_wh="9.715527156779018" energy_wh="5.438357" wh_per_km="37.2674" traversals="3" traveltime="12.000" sampledSeconds="36.00"/>
+        <edge id="n1_2ton0_2" routing_wh="9.715528187708717" energy_wh="5.438358" wh_per_km="37.2674" traversals="3" traveltime="12.000" sampledSeconds="36.00"/>
         <edge id="n1_2ton1_1" routing_wh="17.753430374722427" energy_wh="13.962302" wh_per_km="86.7610" traversals="2" traveltime="15.800" sampledSeconds="31.60"/>
         <edge id="n1_2ton1_3" routing_wh="31.392048793681088" energy_wh="37.580985" wh_per_km="206.6227" traversals="2" traveltime="18.800" sampledSeconds="37.60"/>
-        <edge id="n1_2ton2_2" routing_wh="48.30339265233884" energy_wh="74.258040" wh_per_km="472.6970" traversals="10" traveltime="29.460" sampledSeconds="294.60"/>
+        <edge id="n1_2ton2_2" routing_wh="48.30364795947544" energy_wh="74.258296" wh_per_km="472.6987" traversals="10" traveltime="29.460" sampledSeconds="294.60"/>
         <edge id="n1_3ton0_3" routing_wh="5.67726354238157" energy_wh="-4.594426" wh_per_km="-26.7670" traversals="2" traveltime="14.600" sampledSeconds="29.20"/>
         <edge id="n1_3ton1_2" routing_wh="12.552369091511517" energy_wh="7.205906" wh_per_km="39.0243" traversals="7" traveltime="21.257" sampledSeconds="148.80"/>
         <edge id="n1_3ton1_4" routing_wh="12.692949609135932" energy_wh="31.616188" wh_per_km="204.5526" traversals="3" traveltime="15.600" sampledSeconds="46.80"/>
@@ -37,7 +37,7 @@
         <edge id="n1_4ton0_4" routing_wh="7.391775553397023" energy_wh="-20.474638" wh_per_km="-122.9278" traversals="4" traveltime="14.550" sampledSeconds="58.20"/>
         <edge id="n1_4ton1_3" routing_wh="17.17191184632517" energy_wh="-1.524507" wh_per_km="-11.4909" traversals="6" traveltime="15.233" sampledSeconds="91.40"/>
         <edge id="n1_4ton1_5" routing_wh="13.646413938709893" energy_wh="-7.707035" wh_per_km="-46.0073" traversals="4" traveltime="16.050" sampledSeconds="64.20"/>
-        <edge id="n1_4ton2_4" routing_wh="18.796076903219404" energy_wh="10.630570" wh_per_km="83.3745" traversals="5" traveltime="11.760" sampledSeconds="58.80"/>
+        <edge id="n1_4ton2_4" routing_wh="18.79607695827162" energy_wh="10.630570" wh_per_km="83.3745" traversals="5" traveltime="11.760" sampledSeconds="58.80"/>
         <edge id="n1_5ton0_5" routing_wh="10.783514441672624" energy_wh="3.006841" wh_per_km="18.2925" traversals="4" traveltime="12.350" sampledSeconds="49.40"/>
         <edge id="n1_5ton1_4" routing_wh="36.5054990403632" energy_wh="58.215379" wh_per_km="345.7329" traversals="4" traveltime="19.600" sampledSeconds="78.40"/>
         <edge id="n1_5ton2_5" routing_wh="17.260928639974292" energy_wh="12.303299" wh_per_km="80.0588" traversals="13" traveltime="11.754" sampledSeconds="152.80"/>
@@ -49,8 +49,8 @@
         <edge id="n2_1ton2_2" routing_wh="26.747994673863328" energy_wh="54.711616" wh_per_km="330.2539" traversals="6" traveltime="32.800" sampledSeconds="196.80"/>
         <edge id="n2_1ton3_1" routing_wh="23.04206300360488" energy_wh="25.148245" wh_per_km="211.9450" traversals="4" traveltime="12.250" sampledSeconds="49.00"/>
         <edge id="n2_2ton1_1" routing_wh="10.749243620408185" traversals="0" traveltime="19.347"/>
-        <edge id="n2_2ton1_2" routing_wh="14.288432531043735" energy_wh="-11.180173" wh_per_km="-74.8750" traversals="4" traveltime="12.100" sampledSeconds="48.40"/>
-        <edge id="n2_2ton2_1" routing_wh="10.923835900666495" energy_wh="-16.294521" wh_per_km="-91.0506" traversals="6" traveltime="16.467" sampledSeconds="98.80"/>
+        <edge id="n2_2ton1_2" routing_wh="14.28835619679045" energy_wh="-11.180249" wh_per_km="-74.8755" traversals="4" traveltime="12.100" sampledSeconds="48.40"/>
+        <edge id="n2_2ton2_1" routing_wh="10.923835963922587" energy_wh="-16.294521" wh_per_km="-91.0506" traversals="6" traveltime="16.467" sampledSeconds="98.80"/>
         <edge id="n2_2ton2_3" routing_wh="33.829652802809484" energy_wh="52.299252" wh_per_km="322.1798" traversals="4" traveltime="17.350" sampledSeconds="69.40"/>
         <edge id="n2_2ton3_2" routing_wh="32.9761247573379" energy_wh="38.095768" wh_per_km="237.2934" traversals="7" traveltime="12.229" sampledSeconds="85.60"/>
         <edge id="n2_2ton3_3" routing_wh="37.99409247354844" traversals="0" traveltime="19.446"/>
@@ -72,10 +72,10 @@
         <edge id="n3_1ton3_0" routing_wh="2.3220360366785022" energy_wh="-1.955134" wh_per_km="-11.5860" traversals="2" traveltime="17.900" sampledSeconds="35.80"/>
         <edge id="n3_1ton3_2" routing_wh="32.04961811938033" energy_wh="63.577548" wh_per_km="478.8159" traversals="4" traveltime="11.950" sampledSeconds="47.80"/>
         <edge id="n3_1ton4_1" routing_wh="9.50344664697256" energy_wh="19.386302" wh_per_km="118.9183" traversals="1" traveltime="19.800" sampledSeconds="19.80"/>
-        <edge id="n3_2ton2_2" routing_wh="27.44173866552544" energy_wh="22.322095" wh_per_km="200.4595" traversals="8" traveltime="27.400" sampledSeconds="219.20"/>
+        <edge id="n3_2ton2_2" routing_wh="27.44173866552545" energy_wh="22.322095" wh_per_km="200.4595" traversals="8" traveltime="27.400" sampledSeconds="219.20"/>
         <edge id="n3_2ton3_1" routing_wh="6.906369343457162" energy_wh="-23.487463" wh_per_km="-135.9224" traversals="1" traveltime="16.000" sampledSeconds="16.00"/>
         <edge id="n3_2ton3_3" routing_wh="32.034010664842654" energy_wh="46.809690" wh_per_km="297.6679" traversals="2" traveltime="15.100" sampledSeconds="30.20"/>
-        <edge id="n3_2ton4_2" routing_wh="17.697448190850256" energy_wh="-1.614624" wh_per_km="-12.0406" traversals="6" traveltime="32.867" sampledSeconds="197.20"/>
+        <edge id="n3_2ton4_2" routing_wh="17.69744819085027" energy_wh="-1.614624" wh_per_km="-12.0406" traversals="6" traveltime="32.867" sampledSeconds="197.20"/>
         <edge id="n3_3ton2_2" routing_wh="21.807844219607627" traversals="0" traveltime="19.446"/>
         <edge id="n3_3ton2_3" routing_wh="19.076104676656037" energy_wh="17.650381" wh_per_km="134.5778" traversals="4" traveltime="11.200" sampledSeconds="44.80"/>
         <edge id="n3_3ton3_2" routing_wh="8.567780880173279" energy_wh="-6.207899" wh_per_km="-42.4089" traversals="5" traveltime="13.880" sampledSeconds="69.40"/>
@@ -90,27 +90,27 @@
         <edge id="n3_5ton3_4" routing_wh="39.325327347408354" energy_wh="50.925532" wh_per_km="318.0757" traversals="4" traveltime="15.500" sampledSeconds="62.00"/>
         <edge id="n3_5ton4_5" routing_wh="0" energy_wh="-4.930063" wh_per_km="-30.3268" traversals="9" traveltime="13.622" sampledSeconds="122.60"/>
         <edge id="n4_0ton3_0" routing_wh="27.68504170097065" energy_wh="26.518541" wh_per_km="160.1614" traversals="5" traveltime="12.280" sampledSeconds="61.40"/>
-        <edge id="n4_0ton4_1" routing_wh="56.62473537770205" energy_wh="69.521052" wh_per_km="454.4606" traversals="7" traveltime="15.800" sampledSeconds="110.60"/>
+        <edge id="n4_0ton4_1" routing_wh="56.62472240635923" energy_wh="69.521039" wh_per_km="454.4605" traversals="7" traveltime="15.800" sampledSeconds="110.60"/>
         <edge id="n4_0ton5_0" routing_wh="21.00311916569871" energy_wh="22.202023" wh_per_km="134.2035" traversals="4" traveltime="15.750" sampledSeconds="63.00"/>
         <edge id="n4_1ton3_1" routing_wh="24.64621017257075" energy_wh="15.184591" wh_per_km="94.1564" traversals="6" traveltime="15.133" sampledSeconds="90.80"/>
-        <edge id="n4_1ton4_0" routing_wh="0" energy_wh="-13.616985" wh_per_km="-104.7583" traversals="4" traveltime="11.000" sampledSeconds="44.00"/>
-        <edge id="n4_1ton4_2" routing_wh="25.01550787237579" energy_wh="27.769746" wh_per_km="146.3735" traversals="7" traveltime="33.943" sampledSeconds="237.60"/>
+        <edge id="n4_1ton4_0" routing_wh="0" energy_wh="-13.616940" wh_per_km="-104.7580" traversals="4" traveltime="11.000" sampledSeconds="44.00"/>
+        <edge id="n4_1ton4_2" routing_wh="25.015502745787515" energy_wh="27.769741" wh_per_km="146.3735" traversals="7" traveltime="33.943" sampledSeconds="237.60"/>
         <edge id="n4_1ton5_1" routing_wh="28.735036488388747" traversals="0" traveltime="14.741"/>
         <edge id="n4_2ton3_2" routing_wh="51.4013790129707" energy_wh="70.292215" wh_per_km="408.8502" traversals="10" traveltime="12.940" sampledSeconds="129.40"/>
-        <edge id="n4_2ton4_1" routing_wh="14.562925316330919" energy_wh="12.229923" wh_per_km="68.8291" traversals="7" traveltime="23.200" sampledSeconds="162.40"/>
+        <edge id="n4_2ton4_1" routing_wh="14.56292700259246" energy_wh="12.229925" wh_per_km="68.8291" traversals="7" traveltime="23.200" sampledSeconds="162.40"/>
         <edge id="n4_2ton4_3" routing_wh="32.58243806368932" energy_wh="25.486224" wh_per_km="180.1338" traversals="11" traveltime="24.927" sampledSeconds="274.20"/>
-        <edge id="n4_2ton5_2" routing_wh="20.517002629325333" energy_wh="23.854492" wh_per_km="149.5951" traversals="6" traveltime="12.567" sampledSeconds="75.40"/>
+        <edge id="n4_2ton5_2" routing_wh="20.51706478151476" energy_wh="23.854554" wh_per_km="149.5955" traversals="6" traveltime="12.567" sampledSeconds="75.40"/>
         <edge id="n4_3ton3_3" routing_wh="50.133841546472055" energy_wh="91.706642" wh_per_km="558.6938" traversals="4" traveltime="16.100" sampledSeconds="64.40"/>
-        <edge id="n4_3ton4_2" routing_wh="16.608693636235557" energy_wh="24.514978" wh_per_km="163.1953" traversals="14" traveltime="19.643" sampledSeconds="275.00"/>
-        <edge id="n4_3ton4_4" routing_wh="15.326454501463788" energy_wh="9.655963" wh_per_km="66.3230" traversals="7" traveltime="30.429" sampledSeconds="213.00"/>
+        <edge id="n4_3ton4_2" routing_wh="16.60864538893825" energy_wh="24.514930" wh_per_km="163.1950" traversals="14" traveltime="19.643" sampledSeconds="275.00"/>
+        <edge id="n4_3ton4_4" routing_wh="15.326423429901707" energy_wh="9.655932" wh_per_km="66.3227" traversals="7" traveltime="30.429" sampledSeconds="213.00"/>
         <edge id="n4_3ton5_3" routing_wh="34.44623709625666" energy_wh="26.766772" wh_per_km="180.5923" traversals="2" traveltime="14.500" sampledSeconds="29.00"/>
         <edge id="n4_4ton3_3" routing_wh="50.06340348403474" traversals="0" traveltime="19.158"/>
         <edge id="n4_4ton3_4" routing_wh="12.795796602939445" energy_wh="22.289819" wh_per_km="226.5882" traversals="7" traveltime="9.200" sampledSeconds="64.40"/>
-        <edge id="n4_4ton4_3" routing_wh="33.85244563768286" energy_wh="40.203396" wh_per_km="261.1386" traversals="13" traveltime="29.154" sampledSeconds="379.00"/>
+        <edge id="n4_4ton4_3" routing_wh="33.85241940359137" energy_wh="40.203369" wh_per_km="261.1384" traversals="13" traveltime="29.154" sampledSeconds="379.00"/>
         <edge id="n4_4ton4_5" routing_wh="35.47320413193676" energy_wh="33.269813" wh_per_km="211.9238" traversals="2" traveltime="13.700" sampledSeconds="27.40"/>
         <edge id="n4_4ton5_4" routing_wh="13.611165559970278" energy_wh="11.278164" wh_per_km="92.0554" traversals="5" traveltime="11.640" sampledSeconds="58.20"/>
         <edge id="n4_5ton3_5" routing_wh="39.03324120503937" energy_wh="39.616492" wh_per_km="241.2149" traversals="3" traveltime="10.400" sampledSeconds="31.20"/>
-        <edge id="n4_5ton4_4" routing_wh="54.50526138973805" energy_wh="56.870666" wh_per_km="340.9357" traversals="11" traveltime="25.109" sampledSeconds="276.20"/>
+        <edge id="n4_5ton4_4" routing_wh="54.505208671945795" energy_wh="56.870614" wh_per_km="340.9354" traversals="11" traveltime="25.109" sampledSeconds="276.20"/>
         <edge id="n4_5ton5_5" routing_wh="23.918076554868836" energy_wh="23.756063" wh_per_km="154.6098" traversals="2" traveltime="12.800" sampledSeconds="25.60"/>
         <edge id="n5_0ton4_0" routing_wh="19.375840136007383" energy_wh="18.630576" wh_per_km="110.5125" traversals="7" traveltime="13.343" sampledSeconds="93.40"/>
         <edge id="n5_0ton5_1" routing_wh="45.84648219996342" energy_wh="77.471621" wh_per_km="462.6660" traversals="4" traveltime="14.450" sampledSeconds="57.80"/>
@@ -119,7 +119,7 @@
         <edge id="n5_1ton5_0" routing_wh="0" energy_wh="-33.990425" wh_per_km="-202.9272" traversals="2" traveltime="16.000" sampledSeconds="32.00"/>
         <edge id="n5_1ton5_2" routing_wh="21.319481559307256" energy_wh="7.224261" wh_per_km="43.9716" traversals="5" traveltime="15.360" sampledSeconds="76.80"/>
         <edge id="n5_1ton6_1" routing_wh="9.013021640236293" energy_wh="-21.542824" wh_per_km="-134.7435" traversals="3" traveltime="14.000" sampledSeconds="42.00"/>
-        <edge id="n5_2ton4_2" routing_wh="28.825221539208144" energy_wh="26.524622" wh_per_km="176.1733" traversals="13" traveltime="28.631" sampledSeconds="372.20"/>
+        <edge id="n5_2ton4_2" routing_wh="28.82526330753193" energy_wh="26.524664" wh_per_km="176.1736" traversals="13" traveltime="28.631" sampledSeconds="372.20"/>
         <edge id="n5_2ton5_1" routing_wh="25.16346775434099" energy_wh="39.258688" wh_per_km="254.3039" traversals="4" traveltime="14.650" sampledSeconds="58.60"/>
         <edge id="n5_2ton5_3" routing_wh="22.884217086427913" energy_wh="4.447020" wh_per_km="37.6593" traversals="3" traveltime="9.733" sampledSeconds="29.20"/>
         <edge id="n5_2ton6_2" routing_wh="0" energy_wh="-25.830976" wh_per_km="-177.9115" traversals="7" traveltime="11.800" sampledSeconds="82.60"/>
@@ -134,12 +134,12 @@
         <edge id="n5_5ton4_5" routing_wh="24.766668546057108" energy_wh="24.896280" wh_per_km="151.9191" traversals="5" traveltime="12.080" sampledSeconds="60.40"/>
         <edge id="n5_5ton5_4" routing_wh="6.971246605631762" energy_wh="7.100858" wh_per_km="60.1540" traversals="3" traveltime="11.000" sampledSeconds="33.00"/>
         <edge id="n5_5ton6_5" routing_wh="14.388573021336997" traversals="0" traveltime="11.508"/>
-        <edge id="n6_0ton5_0" routing_wh="46.06913743688481" energy_wh="47.883695" wh_per_km="283.5894" traversals="5" traveltime="13.200" sampledSeconds="66.00"/>
+        <edge id="n6_0ton5_0" routing_wh="46.06913734124762" energy_wh="47.883694" wh_per_km="283.5894" traversals="5" traveltime="13.200" sampledSeconds="66.00"/>
         <edge id="n6_0ton6_1" routing_wh="45.82760811886482" energy_wh="48.063402" wh_per_km="280.9979" traversals="3" traveltime="12.933" sampledSeconds="38.80"/>
         <edge id="n6_1ton5_1" routing_wh="31.440202248543322" energy_wh="62.676507" wh_per_km="390.3745" traversals="2" traveltime="15.700" sampledSeconds="31.40"/>
         <edge id="n6_1ton6_0" routing_wh="0" energy_wh="-25.085493" wh_per_km="-156.8319" traversals="3" traveltime="11.800" sampledSeconds="35.40"/>
         <edge id="n6_1ton6_2" routing_wh="17.872860057470103" energy_wh="17.257207" wh_per_km="107.5335" traversals="5" traveltime="12.680" sampledSeconds="63.40"/>
-        <edge id="n6_2ton5_2" routing_wh="60.006346110019756" energy_wh="78.151917" wh_per_km="480.1495" traversals="7" traveltime="12.543" sampledSeconds="87.80"/>
+        <edge id="n6_2ton5_2" routing_wh="60.00634611001969" energy_wh="78.151917" wh_per_km="480.1495" traversals="7" traveltime="12.543" sampledSeconds="87.80"/>
         <edge id="n6_2ton6_1" routing_wh="32.11800484057957" energy_wh="33.381714" wh_per_km="224.3178" traversals="3" traveltime="11.667" sampledSeconds="35.00"/>
         <edge id="n6_2ton6_3" routing_wh="36.0547093287417" energy_wh="34.304958" wh_per_km="211.7140" traversals="5" traveltime="13.400" sampledSeconds="67.00"/>
         <edge id="n6_3ton5_3" routing_wh="37.86247630178232" energy_wh="38.704949" wh_per_km="272.5963" traversals="3" traveltime="12.867" sampledSeconds="38.60"/>

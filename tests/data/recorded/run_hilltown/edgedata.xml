@@ -9,7 +9,7 @@
         <edge id="n0_1ton1_1" routing_wh="25.51716412747533" energy_wh="25.970803" wh_per_km="190.9377" traversals="6" traveltime="13.200" sampledSeconds="79.20"/>
         <edge id="n0_2ton0_1" routing_wh="25.489617011381483" energy_wh="25.327603" wh_per_km="151.9648" traversals="7" traveltime="13.286" sampledSeconds="93.00"/>
         <edge id="n0_2ton0_3" routing_wh="34.92875138146686" energy_wh="35.090765" wh_per_km="325.9536" traversals="3" traveltime="8.200" sampledSeconds="24.60"/>
-        <edge id="n0_2ton1_2" routing_wh="52.55396851523402" energy_wh="56.863542" wh_per_km="334.6099" traversals="6" traveltime="13.433" sampledSeconds="80.60"/>
+        <edge id="n0_2ton1_2" routing_wh="52.55396851493042" energy_wh="56.863542" wh_per_km="334.6099" traversals="6" traveltime="13.433" sampledSeconds="80.60"/>
         <edge id="n0_3ton0_2" routing_wh="18.470414090184516" energy_wh="18.373206" wh_per_km="108.5341" traversals="9" traveltime="14.200" sampledSeconds="127.80"/>
         <edge id="n0_3ton0_4" routing_wh="19.39262004855619" energy_wh="20.364704" wh_per_km="123.6610" traversals="4" traveltime="14.100" sampledSeconds="56.40"/>
         <edge id="n0_3ton1_3" routing_wh="14.564821538922313" energy_wh="25.030928" wh_per_km="145.4966" traversals="3" traveltime="16.000" sampledSeconds="48.00"/>
@@ -26,10 +26,10 @@
         <edge id="n1_1ton1_2" routing_wh="11.292503197333636" energy_wh="15.310451" wh_per_km="119.7856" traversals="5" traveltime="12.440" sampledSeconds="62.20"/>
         <edge id="n1_1ton2_1" routing_wh="13.745994133456993" energy_wh="15.949385" wh_per_km="95.9012" traversals="5" traveltime="19.880" sampledSeconds="99.40"/>
         <edge id="n1_1ton2_2" routing_wh="37.70499907045143" traversals="0" traveltime="19.347"/>
-        <edge id="n1_2ton0_2" routing_wh="0.9076042272524395" energy_wh="-3.369566" wh_per_km="-20.2939" traversals="7" traveltime="13.114" sampledSeconds="91.80"/>
+        <edge id="n1_2ton0_2" routing_wh="0.9075932654329614" energy_wh="-3.369577" wh_per_km="-20.2940" traversals="7" traveltime="13.114" sampledSeconds="91.80"/>
         <edge id="n1_2ton1_1" routing_wh="15.023804118140385" energy_wh="11.232676" wh_per_km="70.3616" traversals="3" traveltime="15.867" sampledSeconds="47.60"/>
         <edge id="n1_2ton1_3" routing_wh="31.744301244624957" energy_wh="37.933237" wh_per_km="335.8314" traversals="6" traveltime="11.100" sampledSeconds="66.60"/>
-        <edge id="n1_2ton2_2" routing_wh="41.526384837719384" energy_wh="67.481032" wh_per_km="460.0563" traversals="14" traveltime="23.757" sampledSeconds="332.60"/>
+        <edge id="n1_2ton2_2" routing_wh="41.5263848902318" energy_wh="67.481033" wh_per_km="460.0563" traversals="14" traveltime="23.757" sampledSeconds="332.60"/>
         <edge id="n1_3ton0_3" routing_wh="1.6685415821739489" energy_wh="-8.603148" wh_per_km="-49.5659" traversals="5" traveltime="16.360" sampledSeconds="81.80"/>
         <edge id="n1_3ton1_2" routing_wh="14.90233246677663" energy_wh="9.555869" wh_per_km="54.7402" traversals="10" traveltime="18.680" sampledSeconds="186.80"/>
         <edge id="n1_3ton1_4" routing_wh="12.692949085050783" energy_wh="31.616188" wh_per_km="204.5526" traversals="3" traveltime="15.600" sampledSeconds="46.80"/>
@@ -49,7 +49,7 @@
         <edge id="n2_1ton2_2" routing_wh="34.635564702716536" energy_wh="62.599186" wh_per_km="340.4390" traversals="8" traveltime="43.950" sampledSeconds="351.60"/>
         <edge id="n2_1ton3_1" routing_wh="28.699011086711817" energy_wh="30.805193" wh_per_km="212.7999" traversals="9" traveltime="15.133" sampledSeconds="136.20"/>
         <edge id="n2_2ton1_1" routing_wh="10.749243620408185" traversals="0" traveltime="19.347"/>
-        <edge id="n2_2ton1_2" routing_wh="6.11008863829993" energy_wh="-19.358517" wh_per_km="-136.6556" traversals="13" traveltime="11.723" sampledSeconds="152.40"/>
+        <edge id="n2_2ton1_2" routing_wh="6.11010168503634" energy_wh="-19.358504" wh_per_km="-136.6555" traversals="13" traveltime="11.723" sampledSeconds="152.40"/>
         <edge id="n2_2ton2_1" routing_wh="10.141461788564913" energy_wh="-17.076895" wh_per_km="-99.8220" traversals="12" traveltime="16.500" sampledSeconds="198.00"/>
         <edge id="n2_2ton2_3" routing_wh="32.373451125558205" energy_wh="50.843051" wh_per_km="299.6118" traversals="7" traveltime="16.571" sampledSeconds="116.00"/>
         <edge id="n2_2ton3_2" routing_wh="33.39516462525451" energy_wh="38.514808" wh_per_km="230.4959" traversals="11" traveltime="12.982" sampledSeconds="142.80"/>
@@ -72,7 +72,7 @@
         <edge id="n3_1ton3_0" routing_wh="3.5069510161409876" energy_wh="-0.770219" wh_per_km="-5.4221" traversals="4" traveltime="14.550" sampledSeconds="58.20"/>
         <edge id="n3_1ton3_2" routing_wh="45.510594251911144" energy_wh="77.038525" wh_per_km="448.5260" traversals="8" traveltime="16.875" sampledSeconds="135.00"/>
         <edge id="n3_1ton4_1" routing_wh="14.203030083235245" energy_wh="24.085886" wh_per_km="163.1643" traversals="6" traveltime="16.367" sampledSeconds="98.20"/>
-        <edge id="n3_2ton2_2" routing_wh="31.383542395662225" energy_wh="26.263899" wh_per_km="145.3849" traversals="21" traveltime="46.600" sampledSeconds="978.60"/>
+        <edge id="n3_2ton2_2" routing_wh="31.383542395662232" energy_wh="26.263899" wh_per_km="145.3849" traversals="21" traveltime="46.600" sampledSeconds="978.60"/>
         <edge id="n3_2ton3_1" routing_wh="6.619318149653093" energy_wh="-23.774514" wh_per_km="-137.7852" traversals="2" traveltime="18.200" sampledSeconds="36.40"/>
         <edge id="n3_2ton3_3" routing_wh="34.139331771250355" energy_wh="48.915011" wh_per_km="344.7726" traversals="6" traveltime="12.833" sampledSeconds="77.00"/>
         <edge id="n3_2ton4_2" routing_wh="14.45916854540091" energy_wh="-4.852904" wh_per_km="-26.9206" traversals="11" traveltime="37.127" sampledSeconds="408.40"/>
@@ -90,27 +90,27 @@
         <edge id="n3_5ton3_4" routing_wh="39.2327094179219" energy_wh="50.832914" wh_per_km="317.1216" traversals="5" traveltime="15.640" sampledSeconds="78.20"/>
         <edge id="n3_5ton4_5" routing_wh="2.467642472185283" energy_wh="1.851989" wh_per_km="11.4533" traversals="14" traveltime="13.043" sampledSeconds="182.60"/>
         <edge id="n4_0ton3_0" routing_wh="33.705510568633436" energy_wh="32.539010" wh_per_km="227.9125" traversals="12" traveltime="10.867" sampledSeconds="130.40"/>
-        <edge id="n4_0ton4_1" routing_wh="53.517882322238805" energy_wh="66.414199" wh_per_km="436.6722" traversals="10" traveltime="20.320" sampledSeconds="203.20"/>
+        <edge id="n4_0ton4_1" routing_wh="53.51788619801313" energy_wh="66.414203" wh_per_km="436.6722" traversals="10" traveltime="20.320" sampledSeconds="203.20"/>
         <edge id="n4_0ton5_0" routing_wh="25.63564781203577" energy_wh="26.834552" wh_per_km="186.4883" traversals="7" traveltime="12.400" sampledSeconds="86.80"/>
         <edge id="n4_1ton3_1" routing_wh="24.74042322814615" energy_wh="15.278804" wh_per_km="94.4649" traversals="6" traveltime="15.200" sampledSeconds="91.20"/>
-        <edge id="n4_1ton4_0" routing_wh="0.864676582013999" energy_wh="-11.675209" wh_per_km="-76.4181" traversals="10" traveltime="14.020" sampledSeconds="140.20"/>
-        <edge id="n4_1ton4_2" routing_wh="34.67594102269848" energy_wh="37.430180" wh_per_km="198.4418" traversals="12" traveltime="31.017" sampledSeconds="372.20"/>
+        <edge id="n4_1ton4_0" routing_wh="0.864675588302016" energy_wh="-11.675210" wh_per_km="-76.4181" traversals="10" traveltime="14.020" sampledSeconds="140.20"/>
+        <edge id="n4_1ton4_2" routing_wh="34.676005918226785" energy_wh="37.430244" wh_per_km="198.4422" traversals="12" traveltime="31.017" sampledSeconds="372.20"/>
         <edge id="n4_1ton5_1" routing_wh="22.071054662958794" energy_wh="41.836766" wh_per_km="241.8159" traversals="4" traveltime="17.250" sampledSeconds="69.00"/>
-        <edge id="n4_2ton3_2" routing_wh="50.39766673253684" energy_wh="69.288503" wh_per_km="414.0547" traversals="18" traveltime="12.800" sampledSeconds="230.40"/>
-        <edge id="n4_2ton4_1" routing_wh="26.40453536208969" energy_wh="24.071533" wh_per_km="132.2001" traversals="13" traveltime="30.615" sampledSeconds="398.00"/>
+        <edge id="n4_2ton3_2" routing_wh="50.397666732536855" energy_wh="69.288503" wh_per_km="414.0547" traversals="18" traveltime="12.800" sampledSeconds="230.40"/>
+        <edge id="n4_2ton4_1" routing_wh="26.40453671752387" energy_wh="24.071535" wh_per_km="132.2001" traversals="13" traveltime="30.615" sampledSeconds="398.00"/>
         <edge id="n4_2ton4_3" routing_wh="29.263006697208368" energy_wh="22.166792" wh_per_km="131.7385" traversals="15" traveltime="26.547" sampledSeconds="398.20"/>
-        <edge id="n4_2ton5_2" routing_wh="24.079846434327767" energy_wh="27.417335" wh_per_km="172.5987" traversals="14" traveltime="12.586" sampledSeconds="176.20"/>
+        <edge id="n4_2ton5_2" routing_wh="24.079850208795076" energy_wh="27.417339" wh_per_km="172.5987" traversals="14" traveltime="12.586" sampledSeconds="176.20"/>
         <edge id="n4_3ton3_3" routing_wh="48.76850399274442" energy_wh="90.341304" wh_per_km="563.8416" traversals="6" traveltime="16.433" sampledSeconds="98.60"/>
-        <edge id="n4_3ton4_2" routing_wh="23.23329900660348" energy_wh="31.139584" wh_per_km="194.8985" traversals="23" traveltime="27.974" sampledSeconds="643.40"/>
-        <edge id="n4_3ton4_4" routing_wh="20.49189816488175" energy_wh="14.821407" wh_per_km="92.5746" traversals="17" traveltime="36.965" sampledSeconds="628.40"/>
+        <edge id="n4_3ton4_2" routing_wh="23.233394340542244" energy_wh="31.139679" wh_per_km="194.8991" traversals="23" traveltime="27.974" sampledSeconds="643.40"/>
+        <edge id="n4_3ton4_4" routing_wh="20.49187540440147" energy_wh="14.821384" wh_per_km="92.5744" traversals="17" traveltime="36.965" sampledSeconds="628.40"/>
         <edge id="n4_3ton5_3" routing_wh="27.934276215237556" energy_wh="20.254811" wh_per_km="130.4099" traversals="3" traveltime="15.600" sampledSeconds="46.80"/>
         <edge id="n4_4ton3_3" routing_wh="50.06340348403474" traversals="0" traveltime="19.158"/>
         <edge id="n4_4ton3_4" routing_wh="18.40492695406235" energy_wh="27.898949" wh_per_km="212.3473" traversals="14" traveltime="12.914" sampledSeconds="180.80"/>
-        <edge id="n4_4ton4_3" routing_wh="32.958343017294425" energy_wh="39.309293" wh_per_km="259.0685" traversals="21" traveltime="28.019" sampledSeconds="588.40"/>
+        <edge id="n4_4ton4_3" routing_wh="32.95834206322963" energy_wh="39.309292" wh_per_km="259.0685" traversals="21" traveltime="28.019" sampledSeconds="588.40"/>
         <edge id="n4_4ton4_5" routing_wh="16.049876664429082" energy_wh="13.846486" wh_per_km="85.9219" traversals="6" traveltime="13.567" sampledSeconds="81.40"/>
         <edge id="n4_4ton5_4" routing_wh="12.989494990123887" energy_wh="10.656493" wh_per_km="75.4750" traversals="12" traveltime="13.400" sampledSeconds="160.80"/>
         <edge id="n4_5ton3_5" routing_wh="36.32482084542589" energy_wh="36.908071" wh_per_km="229.4702" traversals="5" traveltime="10.560" sampledSeconds="52.80"/>
-        <edge id="n4_5ton4_4" routing_wh="53.49399792720881" energy_wh="55.859403" wh_per_km="326.3835" traversals="17" traveltime="28.529" sampledSeconds="485.00"/>
+        <edge id="n4_5ton4_4" routing_wh="53.493994995857626" energy_wh="55.859400" wh_per_km="326.3835" traversals="17" traveltime="28.529" sampledSeconds="485.00"/>
         <edge id="n4_5ton5_5" routing_wh="36.693884232039466" energy_wh="36.531870" wh_per_km="243.7282" traversals="5" traveltime="12.480" sampledSeconds="62.40"/>
         <edge id="n5_0ton4_0" routing_wh="29.089412789190423" energy_wh="28.344148" wh_per_km="178.4852" traversals="11" traveltime="12.800" sampledSeconds="140.80"/>
         <edge id="n5_0ton5_1" routing_wh="48.40521752700176" energy_wh="80.030356" wh_per_km="459.1158" traversals="4" traveltime="15.050" sampledSeconds="60.20"/>
@@ -119,10 +119,10 @@
         <edge id="n5_1ton5_0" routing_wh="5.32341892655717" energy_wh="-25.750872" wh_per_km="-151.6592" traversals="7" traveltime="16.800" sampledSeconds="117.60"/>
         <edge id="n5_1ton5_2" routing_wh="20.523820919680883" energy_wh="6.428600" wh_per_km="39.7341" traversals="7" traveltime="14.971" sampledSeconds="104.80"/>
         <edge id="n5_1ton6_1" routing_wh="3.981039272364372" energy_wh="-26.574807" wh_per_km="-167.0183" traversals="4" traveltime="14.650" sampledSeconds="58.60"/>
-        <edge id="n5_2ton4_2" routing_wh="29.702223233031585" energy_wh="27.401624" wh_per_km="167.3873" traversals="17" traveltime="30.424" sampledSeconds="517.20"/>
+        <edge id="n5_2ton4_2" routing_wh="29.7022230918248" energy_wh="27.401624" wh_per_km="167.3873" traversals="17" traveltime="30.424" sampledSeconds="517.20"/>
         <edge id="n5_2ton5_1" routing_wh="30.61599526545154" energy_wh="44.711216" wh_per_km="292.7439" traversals="7" traveltime="14.600" sampledSeconds="102.20"/>
         <edge id="n5_2ton5_3" routing_wh="17.68850492177015" energy_wh="-0.748692" wh_per_km="-4.7305" traversals="4" traveltime="13.850" sampledSeconds="55.40"/>
-        <edge id="n5_2ton6_2" routing_wh="0" energy_wh="-29.960706" wh_per_km="-183.0186" traversals="12" traveltime="13.250" sampledSeconds="159.00"/>
+        <edge id="n5_2ton6_2" routing_wh="0" energy_wh="-29.960705" wh_per_km="-183.0186" traversals="12" traveltime="13.250" sampledSeconds="159.00"/>
         <edge id="n5_3ton4_3" routing_wh="23.655844775290632" energy_wh="31.724143" wh_per_km="211.2413" traversals="10" traveltime="26.440" sampledSeconds="264.40"/>
         <edge id="n5_3ton5_2" routing_wh="15.117323734426137" energy_wh="33.813743" wh_per_km="218.2521" traversals="6" traveltime="14.733" sampledSeconds="88.40"/>
         <edge id="n5_3ton5_4" routing_wh="8.870367852431658" energy_wh="8.125103" wh_per_km="56.9000" traversals="5" traveltime="20.680" sampledSeconds="103.40"/>
