@@ -55,10 +55,12 @@ DRIVETRAIN_COUNTS = COUNT_FIELDS[-6:]
 #: Per-slot state besides the accumulators (float, then int).
 STATE_FIELDS = ("charge_wh", "capacity_wh", "initial_charge_wh", "depleted_time_s",
                 "depleted_pos_m",
-                "z_prev_m",  # road elevation under the vehicle at its last step seen (NaN: unknown)
-                "pos_prev_m")  # ... and its lane position there [m]
+                # the road's elevation under the vehicle, on its climb lane, at its last
+                # step seen (NaN: unknown) [m], and its lane position there [m]
+                "z_prev_m", "pos_prev_m")
 INT_STATE_FIELDS = ("depleted_edge", "edge",
-                    "piece",  # the lane-index piece of its last compiled lookup (a hint; −1: none)
+                    # the lane-index piece of its last compiled lookup (a hint; −1: none)
+                    "piece",
                     "lane",  # the lane code of its last step seen (−1: unknown)
                     # ... and the lane whose elevation its climbs are taken on: the one it
                     # entered its edge on (roadload.physics.tables.climb_start)

@@ -235,8 +235,8 @@ def open_join(n_new, slots, tix, n0,
     position and speed, completed (``_ComputeSet.add``: slot, vType, no trace
     flag, and the position from which its lane is read again, ``end_by_code[code]``)
     and, with ``seen``, the road's elevation under it kept as the start of its first
-    counted climb, with its lane and position (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane
-    positions [m]."""
+    counted climb, with its lane and position, also its climb lane
+    (:meth:`roadload.sim.book.EnergyBook.seen_at`). Battery [Wh], lane positions [m]."""
     for k in range(n_new):
         s = slots[k]
         t = tix[k]
