@@ -4,7 +4,7 @@ not charged (:func:`roadload.physics.tables.climb_start`, issue 25).
 
 The pure rule is checked on hand-built straight lanes, whose elevations are linear and
 computed here by hand; the run on a real SUMO network whose two lanes differ in height
-by 0.3 m, against SUMO's own z of every vehicle (FCD)."""
+by 0.1-0.3 m, against SUMO's own z of every vehicle (FCD)."""
 
 from __future__ import annotations
 
@@ -85,14 +85,15 @@ def test_climb_start_by_hand():
 # --------------------------------------------------------------------- in SUMO
 _NODES = """<nodes><node id="A" x="0" y="0" z="0"/><node id="B" x="400" y="0" z="12"/>
 <node id="C" x="800" y="0" z="2"/><node id="D" x="1000" y="0" z="0"/></nodes>"""
-# lane 1 of AB and BC is 0.3 m above lane 0 all along (a DEM sampled lane by lane);
-# CD has one lane, so that every trip ends on the lane its climbs are taken on
+# lane 1 of AB is 0.3 m above lane 0 all along, lane 1 of BC from 0.3 m at B to 0.1 m
+# at C (a DEM sampled lane by lane); CD has one lane, so that every trip ends on the
+# lane its climbs are taken on
 _EDGES = """<edges>
 <edge id="AB" from="A" to="B" numLanes="2" speed="19.44">
 <lane index="0" shape="0,-4.8,0 400,-4.8,12"/><lane index="1" shape="0,-1.6,0.3 400,-1.6,12.3"/>
 </edge>
 <edge id="BC" from="B" to="C" numLanes="2" speed="19.44">
-<lane index="0" shape="400,-4.8,12 800,-4.8,2"/><lane index="1" shape="400,-1.6,12.3 800,-1.6,2.3"/>
+<lane index="0" shape="400,-4.8,12 800,-4.8,2"/><lane index="1" shape="400,-1.6,12.3 800,-1.6,2.1"/>
 </edge>
 <edge id="CD" from="C" to="D" numLanes="1" speed="13.89"/></edges>"""
 
@@ -165,9 +166,9 @@ def test_lane_change_heights_are_not_charged(two_heights, tmp_path):
         assert_allclose(t["grade_j"] / mg + t["climb_not_driven_m"], z1[vid] - z0[vid],
                         rtol=1e-9, atol=1e-9, err_msg=vid)
         not_driven.append(t["climb_not_driven_m"])
-    # the lane changes between heights 0.3 m apart leave 0.3 m not driven (or a
-    # multiple; at the lane drop at C also a position past a lane's end)
-    assert (np.abs(np.array(not_driven)) > 0.29).sum() > 10
+    # the lane changes between heights 0.1-0.3 m apart leave as much not driven (and,
+    # at the lane drop at C, a position past a lane's end)
+    assert (np.abs(np.array(not_driven)) > 0.09).sum() > 10
     _, always = _books(two_heights, lane_reads="always")
     assert sorted(always) == sorted(on_change)
     for key in ("grade_j", "climb_not_driven_m"):
@@ -190,4 +191,4 @@ def test_without_the_read_before_the_edge_end_on_change_would_differ(two_heights
     _, blind = _books(two_heights)
     diff = [abs(blind[v]["climb_not_driven_m"] - always[v]["climb_not_driven_m"])
             for v in always]
-    assert max(diff) > 0.29
+    assert max(diff) > 0.05

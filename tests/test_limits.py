@@ -381,6 +381,9 @@ def test_run_reports_the_mode_and_rejects_an_unknown_one(tmp_path):
     assert s["limits"]["mode"] == "enforce" and s["limits"]["vehicles_limited"] == 1
     assert s["drivetrain"]["traction_deficit_wh_total"] == 0.0
     assert "drivetrain limits enforced: 1 vehicles" in res.stdout
+    page = (tmp_path / "out" / "index.html").read_text()
+    assert "<td>enforce (1 vehicles limited in " in page
+    assert "<td>0.0 in 0 vehicles</td>" in page
     res = cli("run", cfg, "--out", tmp_path / "out2", "--limits", "maybe")
     assert res.returncode == 2 and "invalid choice: 'maybe'" in res.stderr
     assert not (tmp_path / "out2").exists()

@@ -150,6 +150,8 @@ def run_report(tmp_path_factory):
 def test_run_writes_an_index_with_the_map(run_report):
     html = (run_report / "index.html").read_text()
     assert "Leaflet 1.9.4" in html
+    # the headline says what SUMO was allowed
+    assert "<th>drivetrain limits (--limits)</th><td>off</td>" in html
     # nothing is fetched: no script, style or image source outside the page
     assert not re.search(r"<script[^>]+src=|<link[^>]+href=|src=['\"]https?:", html)
 

@@ -455,6 +455,18 @@ def run_index(path, net, edges: dict, summary: dict, figures=()) -> "Path":
             ("fleet energy per km [Wh/km]", "–" if wpk is None else f"{wpk:.1f}"),
             ("simulated until [s]", f"{summary.get('end_time_s', 0.0):g}"),
             ("status", summary.get("status"))]
+    limits = summary.get("limits") or {}
+    if limits:  # what SUMO was allowed (docs/vehicles.md, "Drivetrain limits in traffic")
+        mode = str(limits.get("mode"))
+        if mode == "enforce":
+            mode += (f" ({limits.get('vehicles_limited')} vehicles limited in "
+                     f"{limits.get('limited_vehicle_steps')} vehicle-steps)")
+        rows.append(("drivetrain limits (--limits)", mode))
+    drive = summary.get("drivetrain") or {}
+    if "traction_deficit_wh_total" in drive:
+        rows.append(("traction deficit [Wh] (asked beyond the motors' limits)",
+                     f"{drive['traction_deficit_wh_total']:.1f} in "
+                     f"{drive.get('vehicles_at_a_motoring_limit')} vehicles"))
     body = ["<table>" + "".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(str(v))}</td></tr>"
                                 for k, v in rows) + "</table>",
             "<h2>Energy per edge</h2>", map_html(data)]
