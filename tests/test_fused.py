@@ -246,25 +246,29 @@ def test_advance_and_reread_checks_match_the_listener_rules(tracking):
     vtype, accel = rng.integers(0, 2, n), np.array([1.0, 3.0])
     early = ~(want & ~moved) & np.append(ahead, False)[exp_code] & (
         exp_pos + (speed + accel[vtype]) * 1.0 >= end_by_code[exp_code])
-    check = (want & ~moved) | traced | early
+    check = (want & ~moved) | traced  # lane and position read
+    early = early & ~check  # ... the lane alone
     assert 0 < early[code == 0].sum() < ((code == 0) & ~want).sum()
     pos[3], code[3], speed[3] = 9.9, 2, 95.0  # moved onto lane 3 within reach of its end
     p, exp_pos[3], exp_code[3] = pos + speed * 1.0, 94.9, 3
-    early[3] = check[3] = moved[3] = True
+    early[3] = moved[3] = True
+    check[3] = False
     end[3] = end_by_code[2]
     rotating = np.zeros(n, dtype=bool)
     rotating[first::LANE_CHECK_EVERY] = True
     assert moved[0] and not moved[1] and not moved[2] and check[1] and check[2]
     out, out_check = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
-    k, k_check, n_moved = fused.advance_positions(
+    out_ahead = np.empty(n, dtype=np.int64)
+    k, k_check, n_moved, k_ahead = fused.advance_positions(
         pos, speed, 1.0, code, end, successor, length, end_by_code, ahead, vtype, accel,
-        first, LANE_CHECK_EVERY, traced, True, out, out_check)
+        first, LANE_CHECK_EVERY, traced, True, out, out_check, out_ahead)
     assert n_moved == moved.sum()
     assert_array_equal(pos, exp_pos)
     assert_array_equal(code, exp_code)
     assert_array_equal(end, end_by_code[exp_code])
     assert_array_equal(out[:k], np.flatnonzero(check))
-    assert_array_equal(out_check[:k_check], np.flatnonzero(rotating & ~check))
+    assert_array_equal(out_ahead[:k_ahead], np.flatnonzero(early))
+    assert_array_equal(out_check[:k_check], np.flatnonzero(rotating & ~check & ~early))
     # the check: positions read back, one of them 1 mm off
     chk = out_check[:k_check].copy()
     read_back = pos[chk].copy()

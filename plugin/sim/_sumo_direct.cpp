@@ -19,9 +19,9 @@
 // them.
 //
 // read_lanes(ids, codes, pos[, rows]) reads each vehicle's lane id
-// (libsumo::Vehicle::getLaneID) and lane position, and writes the lane's code among the
-// ids given to bind_lanes (the listener's lane index) instead of the id: no Python string
-// per vehicle. depart_info(...) returns the departed vehicles' vType ids and route keys
+// (libsumo::Vehicle::getLaneID) and lane position (pos None: the lane alone), and writes
+// the lane's code among the ids given to bind_lanes (the listener's lane index) instead
+// of the id: no Python string per vehicle. depart_info(...) returns the departed vehicles' vType ids and route keys
 // and can write their lanes, positions and speeds at the rows asked for. events() returns
 // the step's four id lists and SUMO's time in one call.
 //
@@ -257,9 +257,13 @@ PyObject* read(PyObject*, PyObject* args) {
 
 // The lane code (-1: not among bind_lanes' lanes) and lane position of vehicle id through
 // libsumo's getLaneID and getLanePosition.
-void lane_by_id(const std::string& id, long long& code, double& pos) {
+long long lane_code_by_id(const std::string& id) {
     auto found = lane_codes.find(lane_of(id));
-    code = found == lane_codes.end() ? -1 : found->second;
+    return found == lane_codes.end() ? -1 : found->second;
+}
+
+void lane_by_id(const std::string& id, long long& code, double& pos) {
+    code = lane_code_by_id(id);
     pos = lane_pos(id);
 }
 
@@ -320,10 +324,16 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
             }
         }
     }
-    if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
-        !pos_buf.get<double>(pos_obj, "d", n, "pos"))
-        return nullptr;
+    if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes")) return nullptr;
     long long* codes = codes_buf.data<long long>();
+    if (pos_obj == Py_None) {  // the lanes alone: one lookup of each vehicle
+        if (!for_each_row(ids, n, [&](Py_ssize_t i, const std::string& id) {
+                codes[i] = lane_code_by_id(id);
+            }, rows))
+            return nullptr;
+        Py_RETURN_NONE;
+    }
+    if (!pos_buf.get<double>(pos_obj, "d", n, "pos")) return nullptr;
     double* pos = pos_buf.data<double>();
     if (!for_each_row(ids, n, [&](Py_ssize_t i, const std::string& id) {
             lane_by_id(id, codes[i], pos[i]);

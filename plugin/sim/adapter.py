@@ -620,14 +620,16 @@ class StateReader:
                 names[code] = name
             mod.bind_lanes(names)
 
-    def lane_codes_at(self, ids, rows=None) -> tuple[np.ndarray, np.ndarray]:
+    def lane_codes_at(self, ids, rows=None, positions: bool = True):
         """The lane code (:meth:`bind_lanes`; −1: a lane not among them) and lane position
-        of ``ids``: (int64 array, float array [m]); no lane id strings. ``rows`` (int64
-        array): read only ``ids[rows]`` (gathered in C++ where :func:`direct` binds)."""
+        of ``ids``: (int64 array, float array [m], None without ``positions``); no lane
+        id strings. ``rows`` (int64 array): read only ``ids[rows]`` (gathered in C++
+        where :func:`direct` binds)."""
         mod = direct(self.conn)
         if mod is not None:
             n = len(ids) if rows is None else len(rows)
-            codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
+            codes = np.empty(n, dtype=np.int64)
+            pos = np.empty(n) if positions else None
             if rows is None:
                 mod.read_lanes(ids, codes, pos)
             else:
@@ -635,7 +637,10 @@ class StateReader:
             return codes, pos
         if rows is not None:
             ids = [ids[i] for i in rows.tolist()]
-        lane_ids, pos = self.places(ids)
+        if positions:
+            lane_ids, pos = self.places(ids)
+        else:
+            lane_ids, pos = list(map(self._lane_id, ids)), None
         return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, len(ids)), pos
 
     def vtype_accels(self, type_ids) -> np.ndarray:

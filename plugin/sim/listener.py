@@ -232,19 +232,20 @@ class NumpyStepper:
 
     def advance(self, pos, speed, code, end, first, traced):
         """:func:`roadload.sim.loops.advance_positions` on the compute set's columns.
-        Returns (vehicles whose lane is read again, vehicles whose position is checked)."""
+        Returns (vehicles whose lane and position are read again, vehicles whose
+        position is checked, vehicles whose lane alone is read)."""
         lis = self.lis
         n = len(pos)
-        out = np.empty(n, dtype=np.int64)
+        out, out_ahead = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
         out_check = lis._scratch(n)[1]  # (consumed before the step's accounting uses it)
-        k, k_check, n_moved = self.loops.advance_positions(
+        k, k_check, n_moved, k_ahead = self.loops.advance_positions(
             pos, speed, lis.dt_s, code, end, lis._next_lane, lis._lane_length,
             lis._lane_end, lis._ahead, lis._cs.col("vtype"), lis._accels(), first,
             LANE_CHECK_EVERY,
             traced if traced is not None else lis._no_bool, traced is not None, out,
-            out_check)
+            out_check, out_ahead)
         lis.lane_predictions += n_moved
-        return out[:k], out_check[:k_check]
+        return out[:k], out_check[:k_check], out_ahead[:k_ahead]
 
     def strays(self, checked, at, pos):
         """Of the vehicles ``checked``, those read at ``at`` off their advanced ``pos``
@@ -430,6 +431,7 @@ class RoadLoadListener(EnergyBook):
         self.lane_rereads = 0  # vehicle reads of lane and position with "on-change"
         self.lane_predictions = 0  # ... and vehicles moved on to a junction lane's successor
         self.lane_checks = 0  # ... and positions read to check the advanced ones
+        self.lane_ahead_reads = 0  # ... and lanes read ahead of a multi-lane edge's end
         #: hooks that read :meth:`step_state` set this (the step leaves its state in the
         #: compute set)
         self.keep_step_state = False
@@ -703,7 +705,7 @@ class RoadLoadListener(EnergyBook):
         pos = cs.col("lane_pos")
         end = cs.col("lane_end")
         first = (-self.steps) % LANE_CHECK_EVERY
-        idx, checked = self.stepper.advance(pos, speed, code, end, first, traced)
+        idx, checked, ahead = self.stepper.advance(pos, speed, code, end, first, traced)
         want_ids = traced is not None and traced.any()  # the trace rows' lane ids
         read_code = None
         if checked.size:
@@ -738,7 +740,18 @@ class RoadLoadListener(EnergyBook):
                 where = dict(zip(idx.tolist(), read_ids))
                 for i in np.flatnonzero(traced).tolist():
                     lane_ids[i] = where[i]
+        if ahead.size and self.lane_reads == "on-change":
+            # the lane alone (on the same edge the position is the advanced one)
+            a_code = self._read_rows(ahead, self._lane_codes_only)
+            self.lane_ahead_reads += ahead.size
+            if not self.stepper.store_rereads(ahead, code, pos, end, a_code, pos[ahead]):
+                self._read_lanes_always()
         return code, pos, lane_ids
+
+    def _lane_codes_only(self, ids, rows):
+        """The lane codes of ``ids[rows]`` (:meth:`roadload.sim.adapter.StateReader.lane_codes_at`
+        without the positions)."""
+        return self.reader.lane_codes_at(ids, rows, positions=False)[0]
 
     def _read_rows(self, rows, read):
         """``read(ids, rows)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`

@@ -68,13 +68,13 @@ SIGNATURES = {
         # lanes, pieces, successor, sf, si, depleted, ef, e_traversals, climb_out, hits
         _F2, _F2, _I1, _F2, _I2, _B1, _F2, _I1, _F1, _I1]),
     "elevations": ("void", [_I1, _F1, _F2, _F2, _F1]),
-    "advance_positions": ("UniTuple(int64, 3)", [
+    "advance_positions": ("UniTuple(int64, 4)", [
         # pos, speed, dt, code, lane_end, successor, lane_length, end_by_code
         _F1, _F1, "float64", _I1, _F1, _I1, _F1, _F1,
         # ahead, vtype, accel
         _B1, _I1, _F1,
-        # first_check, every, traced, have_traced, out, out_check
-        "int64", "int64", _B1, "boolean", _I1, _I1]),
+        # first_check, every, traced, have_traced, out, out_check, out_ahead
+        "int64", "int64", _B1, "boolean", _I1, _I1, _I1]),
     "strays": ("int64", [_I1, _F1, _F1, "float64", _I1]),
     "check_rereads": ("boolean", [_I1, _I1, _F1, _F1, _I1, _F1, _I1, _F1, "float64",
                                   "float64"]),
@@ -117,7 +117,7 @@ _LANE, _CLIMB_LANE = INT_COLUMNS.index("lane"), INT_COLUMNS.index("climb_lane")
 
 def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, end_by_code,
                       ahead, vtype, accel, first_check, every, traced, have_traced, out,
-                      out_check):
+                      out_check, out_ahead):
     """Advance the lane positions by v·Δt (SUMO's Euler update), move the vehicles that
     crossed into a lane that can only be the next one, and list those whose lane must be
     read again.
@@ -133,15 +133,18 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
     (v + a·Δt)·Δt further, ``a`` its vType's ``accel``: SUMO's largest speed gain): a
     lane change it made on that edge is then seen before it leaves the edge, so that
     its height is not taken for a climb (:func:`roadload.physics.tables.climb_start`)
-    and the vehicle is followed onto the lane it takes next.
+    and the vehicle is followed onto the lane it takes next. Of these only the lane is
+    read (``out_ahead``: the position is the advanced one).
     Of every ``every``-th from ``first_check`` the position is checked (``out_check``).
     ``code``, ``pos``, ``lane_end`` and ``vtype`` are per vehicle; ``successor``,
     ``lane_length``, ``end_by_code`` and ``ahead`` per lane code (``end_by_code`` has a
     last entry for code −1), ``accel`` per vType index. Returns (entries written to
-    ``out``, to ``out_check``, vehicles moved on). [m], [m/s], [s], [m/s²]"""
+    ``out``, to ``out_check``, vehicles moved on, entries written to ``out_ahead``).
+    [m], [m/s], [s], [m/s²]"""
     k = 0
     k_check = 0
     n_moved = 0
+    k_ahead = 0
     n_lanes = successor.shape[0]
     for i in range(pos.shape[0]):
         p = pos[i] + speed[i] * dt
@@ -158,16 +161,17 @@ def advance_positions(pos, speed, dt, code, lane_end, successor, lane_length, en
             else:
                 read = True
         c = code[i]
-        if not read and 0 <= c < n_lanes and ahead[c]:  # (the lane it was moved on to too)
-            if pos[i] + (speed[i] + accel[vtype[i]] * dt) * dt >= lane_end[i]:
-                read = True
         if read:
             out[k] = i
             k += 1
+        elif (0 <= c < n_lanes and ahead[c]  # (also on the lane it was moved on to)
+              and pos[i] + (speed[i] + accel[vtype[i]] * dt) * dt >= lane_end[i]):
+            out_ahead[k_ahead] = i
+            k_ahead += 1
         elif i >= first_check and (i - first_check) % every == 0:
             out_check[k_check] = i
             k_check += 1
-    return k, k_check, n_moved
+    return k, k_check, n_moved, k_ahead
 
 
 def strays(idx, read_pos, pos, tol, out):
