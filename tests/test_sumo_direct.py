@@ -113,11 +113,9 @@ def test_lane_codes_read_in_one_call_are_the_lane_ids_codes(hilltown, direct_mod
         assert_array_equal(reader.positions(ids, some), r_pos)
         for got, want in zip(fallback.lane_codes_at(ids, some), (r_codes, r_pos)):
             assert_array_equal(got, want)
-        # the lanes alone (pos None in C++), both ways
+        # the lane index on the edge alone, both ways
         for r in (reader, fallback):
-            l_codes, none = r.lane_codes_at(ids, some, positions=False)
-            assert none is None
-            assert_array_equal(l_codes, r_codes)
+            assert_array_equal(r.lane_indices_at(ids, some), [v.getLaneIndex(i) for i in sub])
     assert -1 in seen and len(seen) > 10
     with pytest.raises(IndexError, match="not a row"):
         reader.lane_codes_at(ids, np.array([len(ids)], dtype=np.int64))

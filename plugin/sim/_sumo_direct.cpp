@@ -19,9 +19,10 @@
 // them.
 //
 // read_lanes(ids, codes, pos[, rows]) reads each vehicle's lane id
-// (libsumo::Vehicle::getLaneID) and lane position (pos None: the lane alone), and writes
-// the lane's code among the ids given to bind_lanes (the listener's lane index) instead
-// of the id: no Python string per vehicle. depart_info(...) returns the departed vehicles' vType ids and route keys
+// (libsumo::Vehicle::getLaneID) and lane position, and writes the lane's code among the
+// ids given to bind_lanes (the listener's lane index) instead of the id: no Python string
+// per vehicle. read_lane_indices(ids, out, rows) reads the lane index on the vehicle's
+// edge alone (libsumo::Vehicle::getLaneIndex: no string at all). depart_info(...) returns the departed vehicles' vType ids and route keys
 // and can write their lanes, positions and speeds at the rows asked for. events() returns
 // the step's four id lists and SUMO's time in one call.
 //
@@ -59,6 +60,7 @@ std::vector<std::string> (*route_of)(const std::string&) = nullptr;  // ...::get
 // getEndingTeleportIDList
 std::vector<std::string> (*event_lists[4])() = {nullptr, nullptr, nullptr, nullptr};
 DoubleGetter lane_pos = nullptr;  // libsumo::Vehicle::getLanePosition
+int (*lane_index_of)(const std::string&) = nullptr;  // libsumo::Vehicle::getLaneIndex
 std::unordered_map<std::string, long long> lane_codes;  // lane id -> code (bind_lanes)
 PyObject* sumo_error = nullptr;  // the exception class for SUMO's errors
 PyObject* sumo_fatal = nullptr;  // ... and for libsumo::FatalTraCIError
@@ -194,9 +196,9 @@ PyObject* bind(PyObject*, PyObject* args) {
         found.push_back(reinterpret_cast<DoubleGetter>(fn));
     }
     Py_DECREF(seq);
-    const std::string vehicle_names[5] = {mangled("getLaneID"), mangled("getLanePosition"),
+    const std::string vehicle_names[6] = {mangled("getLaneID"), mangled("getLanePosition"),
                                           mangled("getTypeID"), mangled("getRouteID"),
-                                          mangled("getRoute")};
+                                          mangled("getRoute"), mangled("getLaneIndex")};
     const char* fixed[] = {
         "_ZN7libsumo10Simulation4stepEd",
         vehicle_names[0].c_str(), vehicle_names[1].c_str(), vehicle_names[2].c_str(),
@@ -206,6 +208,7 @@ PyObject* bind(PyObject*, PyObject* args) {
         "_ZN7libsumo10Simulation25getStartingTeleportIDListB5cxx11Ev",
         "_ZN7libsumo10Simulation23getEndingTeleportIDListB5cxx11Ev",
         "_ZN7libsumo10Simulation7getTimeEv",
+        vehicle_names[5].c_str(),
     };
     const int n_fixed = sizeof(fixed) / sizeof(fixed[0]);
     void* sym[n_fixed];
@@ -224,6 +227,7 @@ PyObject* bind(PyObject*, PyObject* args) {
     for (int k = 0; k < 4; ++k)
         event_lists[k] = reinterpret_cast<std::vector<std::string> (*)()>(sym[6 + k]);
     sumo_time = reinterpret_cast<double (*)()>(sym[10]);
+    lane_index_of = reinterpret_cast<int (*)(const std::string&)>(sym[11]);
     getters.swap(found);
     Py_XDECREF(sumo_error);
     Py_XDECREF(sumo_fatal);
@@ -257,13 +261,9 @@ PyObject* read(PyObject*, PyObject* args) {
 
 // The lane code (-1: not among bind_lanes' lanes) and lane position of vehicle id through
 // libsumo's getLaneID and getLanePosition.
-long long lane_code_by_id(const std::string& id) {
-    auto found = lane_codes.find(lane_of(id));
-    return found == lane_codes.end() ? -1 : found->second;
-}
-
 void lane_by_id(const std::string& id, long long& code, double& pos) {
-    code = lane_code_by_id(id);
+    auto found = lane_codes.find(lane_of(id));
+    code = found == lane_codes.end() ? -1 : found->second;
     pos = lane_pos(id);
 }
 
@@ -324,19 +324,45 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
             }
         }
     }
-    if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes")) return nullptr;
+    if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
+        !pos_buf.get<double>(pos_obj, "d", n, "pos"))
+        return nullptr;
     long long* codes = codes_buf.data<long long>();
-    if (pos_obj == Py_None) {  // the lanes alone: one lookup of each vehicle
-        if (!for_each_row(ids, n, [&](Py_ssize_t i, const std::string& id) {
-                codes[i] = lane_code_by_id(id);
-            }, rows))
-            return nullptr;
-        Py_RETURN_NONE;
-    }
-    if (!pos_buf.get<double>(pos_obj, "d", n, "pos")) return nullptr;
     double* pos = pos_buf.data<double>();
     if (!for_each_row(ids, n, [&](Py_ssize_t i, const std::string& id) {
             lane_by_id(id, codes[i], pos[i]);
+        }, rows))
+        return nullptr;
+    Py_RETURN_NONE;
+}
+
+// read_lane_indices(ids, out, rows) -> None: out[j] = libsumo::Vehicle::getLaneIndex of
+// ids[rows[j]] (an int: no lane id string).
+PyObject* read_lane_indices(PyObject*, PyObject* args) {
+    PyObject* ids;
+    PyObject* out_obj;
+    PyObject* rows_obj;
+    if (!PyArg_ParseTuple(args, "OOO", &ids, &out_obj, &rows_obj)) return nullptr;
+    if (!lane_index_of) {
+        PyErr_SetString(PyExc_RuntimeError, "not bound");
+        return nullptr;
+    }
+    if (!check_ids(ids)) return nullptr;
+    const Py_ssize_t all = PySequence_Fast_GET_SIZE(ids);
+    Buffer out_buf, rows_buf;
+    if (!rows_buf.get<long long>(rows_obj, "qlL", 0, "rows")) return nullptr;
+    const long long* rows = rows_buf.data<long long>();
+    const Py_ssize_t n = rows_buf.view.len / static_cast<Py_ssize_t>(sizeof(long long));
+    for (Py_ssize_t j = 0; j < n; ++j) {
+        if (rows[j] < 0 || rows[j] >= all) {
+            PyErr_Format(PyExc_IndexError, "rows[%zd] = %lld is not a row of ids", j, rows[j]);
+            return nullptr;
+        }
+    }
+    if (!out_buf.get<long long>(out_obj, "qlL", n, "out")) return nullptr;
+    long long* out = out_buf.data<long long>();
+    if (!for_each_row(ids, n, [&](Py_ssize_t i, const std::string& id) {
+            out[i] = static_cast<long long>(lane_index_of(id));
         }, rows))
         return nullptr;
     Py_RETURN_NONE;
@@ -505,6 +531,8 @@ PyMethodDef methods[] = {
      "read(k, ids, out): out[i] = the k-th bound getter of ids[i]"},
     {"bind_lanes", bind_lanes, METH_VARARGS,
      "bind_lanes(lane_ids): the lane codes of read_lanes (code = index in lane_ids)"},
+    {"read_lane_indices", read_lane_indices, METH_VARARGS,
+     "read_lane_indices(ids, out, rows): each vehicle's lane index on its edge (of ids[rows])"},
     {"read_lanes", read_lanes, METH_VARARGS,
      "read_lanes(ids, codes, pos[, rows]): each vehicle's lane code (-1: unknown) and "
      "position (of ids[rows] with rows)"},

@@ -553,7 +553,8 @@ class StateReader:
             self._vars.append(c.VAR_ANGLE)
         if slope:
             self._vars.append(c.VAR_SLOPE)
-        (self._lane_id,) = _getters(conn, "vehicle", ("getLaneID",))
+        self._lane_id, self._lane_index = _getters(conn, "vehicle", ("getLaneID",
+                                                                     "getLaneIndex"))
         # speed, acceleration, lane position, angle, slope of a list of ids at once
         self._bulk = _bulk_getters(conn)
         self._events = _getters(conn, "simulation", (
@@ -620,16 +621,14 @@ class StateReader:
                 names[code] = name
             mod.bind_lanes(names)
 
-    def lane_codes_at(self, ids, rows=None, positions: bool = True):
+    def lane_codes_at(self, ids, rows=None) -> tuple[np.ndarray, np.ndarray]:
         """The lane code (:meth:`bind_lanes`; −1: a lane not among them) and lane position
-        of ``ids``: (int64 array, float array [m], None without ``positions``); no lane
-        id strings. ``rows`` (int64 array): read only ``ids[rows]`` (gathered in C++
-        where :func:`direct` binds)."""
+        of ``ids``: (int64 array, float array [m]); no lane id strings. ``rows`` (int64
+        array): read only ``ids[rows]`` (gathered in C++ where :func:`direct` binds)."""
         mod = direct(self.conn)
         if mod is not None:
             n = len(ids) if rows is None else len(rows)
-            codes = np.empty(n, dtype=np.int64)
-            pos = np.empty(n) if positions else None
+            codes, pos = np.empty(n, dtype=np.int64), np.empty(n)
             if rows is None:
                 mod.read_lanes(ids, codes, pos)
             else:
@@ -637,11 +636,20 @@ class StateReader:
             return codes, pos
         if rows is not None:
             ids = [ids[i] for i in rows.tolist()]
-        if positions:
-            lane_ids, pos = self.places(ids)
-        else:
-            lane_ids, pos = list(map(self._lane_id, ids)), None
+        lane_ids, pos = self.places(ids)
         return np.fromiter(map(self._code_of.get, lane_ids, repeat(-1)), np.int64, len(ids)), pos
+
+    def lane_indices_at(self, ids, rows) -> np.ndarray:
+        """The index of each vehicle's lane on its edge (``vehicle.getLaneIndex``) of
+        ``ids[rows]`` (``rows``: an int64 array; gathered in C++ where :func:`direct`
+        binds): an int64 array, no lane id strings (cheaper than :meth:`lane_codes_at`)."""
+        mod = direct(self.conn)
+        if mod is not None:
+            out = np.empty(len(rows), dtype=np.int64)
+            mod.read_lane_indices(ids, out, rows)
+            return out
+        get = self._lane_index
+        return np.array([get(ids[i]) for i in rows.tolist()], dtype=np.int64)
 
     def vtype_accels(self, type_ids) -> np.ndarray:
         """SUMO's ``accel`` of each vType (the most its car-following model may gain in

@@ -447,6 +447,7 @@ class RoadLoadListener(EnergyBook):
         self._lane_length = np.ascontiguousarray(length)
         self._next_lane = self._predictable_successors(lanes, edge, length)
         self._ahead = self._multi_lane(edge, self.exact_climb and self._need_pos)
+        self._edge_first_code, self._edge_lanes = self._lane_numbering(lanes.lane_ids, edge)
         self._type_accel = np.zeros(0)  # SUMO's accel of each vType index [m/s²]
         self.stepper = NumpyStepper(self)
         if fused:
@@ -741,17 +742,45 @@ class RoadLoadListener(EnergyBook):
                 for i in np.flatnonzero(traced).tolist():
                     lane_ids[i] = where[i]
         if ahead.size and self.lane_reads == "on-change":
-            # the lane alone (on the same edge the position is the advanced one)
-            a_code = self._read_rows(ahead, self._lane_codes_only)
+            # the lane alone: the vehicle has not left its edge (the position is the
+            # advanced one), so its lane index there gives the lane code
             self.lane_ahead_reads += ahead.size
+            if self._edge_first_code is not None:
+                index = self._read_rows(ahead, self.reader.lane_indices_at)
+                a_code = self._lane_on_edge(code[ahead], index)
+            else:
+                a_code = self._read_rows(ahead, self.reader.lane_codes_at)[0]
             if not self.stepper.store_rereads(ahead, code, pos, end, a_code, pos[ahead]):
                 self._read_lanes_always()
         return code, pos, lane_ids
 
-    def _lane_codes_only(self, ids, rows):
-        """The lane codes of ``ids[rows]`` (:meth:`roadload.sim.adapter.StateReader.lane_codes_at`
-        without the positions)."""
-        return self.reader.lane_codes_at(ids, rows, positions=False)[0]
+    @staticmethod
+    def _lane_numbering(lane_ids, edge):
+        """Per lane code (with a last entry for code −1): the code of lane 0 of its edge
+        and its edge's number of lanes, where every edge's lanes ``EDGE_0``, ``EDGE_1``,
+        ... have consecutive codes (sumolib's order, :func:`roadload.io.net.read_net`);
+        (None, None) otherwise."""
+        n = len(lane_ids)
+        if n == 0:
+            return None, None
+        try:
+            index = np.array([int(lane.rsplit("_", 1)[1]) for lane in lane_ids])
+        except (IndexError, ValueError):
+            return None, None
+        first = np.arange(n) - index
+        count = np.bincount(edge)[edge]
+        if (first < 0).any() or (edge[np.maximum(first, 0)] != edge).any() or (
+                index >= count).any():
+            return None, None
+        return np.append(first, 0), np.append(count, 0)
+
+    def _lane_on_edge(self, code, index) -> np.ndarray:
+        """The lane codes of lane ``index`` on the edge of each lane ``code`` (−1 where
+        the edge has no such lane): the lanes of an edge have consecutive codes in
+        index order (checked at construction, else every lane is read)."""
+        first = self._edge_first_code[code]
+        ok = (index >= 0) & (index < self._edge_lanes[code])
+        return np.where(ok, first + index, -1)
 
     def _read_rows(self, rows, read):
         """``read(ids, rows)`` (the reader's :meth:`~roadload.sim.adapter.StateReader.positions`
