@@ -101,6 +101,38 @@ def hill_scenario(directory: Path, *, n_cars: int = 4, end_s: float | None = Non
     return cfg
 
 
+def overtaking_scenario(d: Path, nodes_xml: str, edges_xml: str, route: str, *,
+                        seed: int | None = None) -> Path:
+    """A network from ``nodes_xml`` and ``edges_xml`` (netconvert) with a mixed flow
+    that overtakes on route ``route`` (edge ids): fast EVs (σ 0.5, spread speed
+    factors, ``lcSpeedGain`` 2) every 3 s and slow ones on lane 0 every 20 s, for 200 s,
+    at 1 s steps. Returns the .sumocfg."""
+    d.mkdir(parents=True, exist_ok=True)
+    (d / "n.nod.xml").write_text(nodes_xml)
+    (d / "n.edg.xml").write_text(edges_xml)
+    subprocess.run([binary("netconvert"), "-n", str(d / "n.nod.xml"), "-e",
+                    str(d / "n.edg.xml"), "-o", str(d / "n.net.xml"), "--no-turnarounds",
+                    "true", "--no-warnings", "true"], check=True, capture_output=True)
+    (d / "n.rou.xml").write_text(f"""<routes>
+    <vType id="ev" vClass="passenger" emissionClass="Energy" mass="1500" sigma="0.5"
+           speedFactor="normc(1,0.2,0.5,1.5)" lcSpeedGain="2">
+{EV_PARAMS}    </vType>
+    <vType id="slow" vClass="passenger" emissionClass="Energy" mass="1800" maxSpeed="8">
+{EV_PARAMS}    </vType>
+    <route id="r" edges="{route}"/>
+    <flow id="slow" type="slow" route="r" begin="0" end="200" period="20" departLane="0"/>
+    <flow id="f" type="ev" route="r" begin="0" end="200" period="3" departLane="random"
+          departSpeed="max"/>
+</routes>
+""")
+    seed_xml = "" if seed is None else f"<random_number><seed value=\"{seed}\"/></random_number>"
+    cfg = d / "n.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="n.net.xml"/><route-files '
+                   'value="n.rou.xml"/></input><time><step-length value="1"/></time>'
+                   f"{seed_xml}</configuration>\n")
+    return cfg
+
+
 def drive_one_vehicle(net, routes, *, step_length_s: float, vehicle: str = "v"):
     """Run libsumo on ``net`` and ``routes`` until every vehicle has left; at each step on
     which ``vehicle`` is in the network record its lane id, lane position [m] and

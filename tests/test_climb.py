@@ -8,7 +8,6 @@ by 0.1-0.3 m, against SUMO's own z of every vehicle (FCD)."""
 
 from __future__ import annotations
 
-import subprocess
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -100,32 +99,10 @@ _EDGES = """<edges>
 
 @pytest.fixture(scope="module")
 def two_heights(tmp_path_factory):
-    from roadload.io.sumo_tools import binary
-    from sumo_builders import EV_PARAMS
+    from sumo_builders import overtaking_scenario
 
-    d = tmp_path_factory.mktemp("two_heights")
-    (d / "n.nod.xml").write_text(_NODES)
-    (d / "n.edg.xml").write_text(_EDGES)
-    subprocess.run([binary("netconvert"), "-n", str(d / "n.nod.xml"), "-e",
-                    str(d / "n.edg.xml"), "-o", str(d / "n.net.xml"), "--no-turnarounds",
-                    "true", "--no-warnings", "true"], check=True, capture_output=True)
-    (d / "n.rou.xml").write_text(f"""<routes>
-    <vType id="ev" vClass="passenger" emissionClass="Energy" mass="1500" sigma="0.5"
-           speedFactor="normc(1,0.2,0.5,1.5)" lcSpeedGain="2">
-{EV_PARAMS}    </vType>
-    <vType id="slow" vClass="passenger" emissionClass="Energy" mass="1800" maxSpeed="8">
-{EV_PARAMS}    </vType>
-    <route id="r" edges="AB BC CD"/>
-    <flow id="slow" type="slow" route="r" begin="0" end="200" period="20" departLane="0"/>
-    <flow id="f" type="ev" route="r" begin="0" end="200" period="3" departLane="random"
-          departSpeed="max"/>
-</routes>
-""")
-    cfg = d / "n.sumocfg"
-    cfg.write_text('<configuration><input><net-file value="n.net.xml"/><route-files '
-                   'value="n.rou.xml"/></input><time><step-length value="1"/></time>'
-                   '<random_number><seed value="3"/></random_number></configuration>')
-    return cfg
+    return overtaking_scenario(tmp_path_factory.mktemp("two_heights"), _NODES, _EDGES,
+                               "AB BC CD", seed=3)
 
 
 def _fcd_z(path):

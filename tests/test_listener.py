@@ -415,34 +415,10 @@ def test_grade_energy_of_a_trip_is_m_g_dz_at_1s_steps(tmp_path, exact):
 
 def _two_lane_hill(d):
     """The hill road with two lanes per edge and a mixed flow that overtakes."""
-    from roadload.io.sumo_tools import binary
-    from sumo_builders import EV_PARAMS, NODES
+    from sumo_builders import NODES, overtaking_scenario
 
-    d.mkdir(parents=True, exist_ok=True)
-    (d / "n.nod.xml").write_text(NODES)
-    (d / "n.edg.xml").write_text(EDGES.replace('numLanes="1"', 'numLanes="2"'))
-    subprocess.run([binary("netconvert"), "-n", str(d / "n.nod.xml"), "-e",
-                    str(d / "n.edg.xml"), "-o", str(d / "n.net.xml"), "--no-turnarounds",
-                    "true", "--no-warnings", "true"], check=True, capture_output=True)
-    (d / "n.rou.xml").write_text(f"""<routes>
-    <vType id="ev" vClass="passenger" emissionClass="Energy" mass="1500" sigma="0.5"
-           speedFactor="normc(1,0.2,0.5,1.5)" lcSpeedGain="2">
-{EV_PARAMS}    </vType>
-    <vType id="slow" vClass="passenger" emissionClass="Energy" mass="1800" maxSpeed="8">
-{EV_PARAMS}    </vType>
-    <route id="r" edges="AB BC CD DE"/>
-    <flow id="slow" type="slow" route="r" begin="0" end="200" period="20" departLane="0"/>
-    <flow id="f" type="ev" route="r" begin="0" end="200" period="3" departLane="random"
-          departSpeed="max"/>
-</routes>
-""")
-    cfg = d / "n.sumocfg"
-    cfg.write_text("""<configuration>
-    <input><net-file value="n.net.xml"/><route-files value="n.rou.xml"/></input>
-    <time><step-length value="1"/></time>
-</configuration>
-""")
-    return cfg
+    return overtaking_scenario(d, NODES, EDGES.replace('numLanes="1"', 'numLanes="2"'),
+                               "AB BC CD DE")
 
 
 def test_lane_reads_on_change_gives_the_energies_of_reading_every_step(tmp_path):
