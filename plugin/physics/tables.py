@@ -166,9 +166,9 @@ def climb_start(c, pos, lane_prev, pos_prev, z_prev, climb_lane, lanes, pieces, 
     The new climb lane is the lane the vehicle drove into: ``lane_prev``'s single
     successor (``successor``, per lane code; −1: none or several) where that is on the
     new edge (SUMO may change lanes in the step it enters an edge), else ``c``. Where
-    ``lane_prev`` is unknown, or on the same edge as ``c`` (the first step after the
-    vehicle was seen: insertion, the end of a teleport), the climb starts at ``z_prev``
-    on ``lane_prev``. The height z_from − ``z_prev`` is not charged (a teleport's jump
+    ``lane_prev`` is unknown, the climb starts at ``z_prev`` on ``c``; where it is on
+    ``c``'s edge (the climb lane not known, −1, while the last lane is: the places set
+    where a vehicle is seen give both), at ``z_prev`` on ``lane_prev``. The height z_from − ``z_prev`` is not charged (a teleport's jump
     is not either). Plain Python that numba compiles as it is, on :func:`lane_rows` and
     :func:`piece_rows`. [m]"""
     n = lanes.shape[0]

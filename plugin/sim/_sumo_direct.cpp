@@ -296,6 +296,22 @@ PyObject* bind_lanes(PyObject*, PyObject* args) {
 // a lane bind_lanes was not given), pos[i] = its lane position. With rows (an int64
 // array), only the vehicles ids[rows[j]] are read, into codes[j] and pos[j] (no gather
 // of the ids by the caller).
+// The int64 array rows_obj into buf: rows (its data) and n (its length), each row an
+// index of ids (of length all); false with a Python error set otherwise.
+bool get_rows(PyObject* rows_obj, Py_ssize_t all, Buffer& buf, const long long*& rows,
+              Py_ssize_t& n) {
+    if (!buf.get<long long>(rows_obj, "qlL", 0, "rows")) return false;
+    rows = buf.data<long long>();
+    n = buf.view.len / static_cast<Py_ssize_t>(sizeof(long long));
+    for (Py_ssize_t j = 0; j < n; ++j) {
+        if (rows[j] < 0 || rows[j] >= all) {
+            PyErr_Format(PyExc_IndexError, "rows[%zd] = %lld is not a row of ids", j, rows[j]);
+            return false;
+        }
+    }
+    return true;
+}
+
 PyObject* read_lanes(PyObject*, PyObject* args) {
     PyObject* ids;
     PyObject* codes_obj;
@@ -311,19 +327,7 @@ PyObject* read_lanes(PyObject*, PyObject* args) {
     Py_ssize_t n = PySequence_Fast_GET_SIZE(ids);
     Buffer codes_buf, pos_buf, rows_buf;
     const long long* rows = nullptr;
-    if (rows_obj) {
-        if (!rows_buf.get<long long>(rows_obj, "qlL", 0, "rows")) return nullptr;
-        rows = rows_buf.data<long long>();
-        const Py_ssize_t all = n;
-        n = rows_buf.view.len / static_cast<Py_ssize_t>(sizeof(long long));
-        for (Py_ssize_t j = 0; j < n; ++j) {
-            if (rows[j] < 0 || rows[j] >= all) {
-                PyErr_Format(PyExc_IndexError, "rows[%zd] = %lld is not a row of ids", j,
-                             rows[j]);
-                return nullptr;
-            }
-        }
-    }
+    if (rows_obj && !get_rows(rows_obj, n, rows_buf, rows, n)) return nullptr;
     if (!codes_buf.get<long long>(codes_obj, "qlL", n, "codes") ||
         !pos_buf.get<double>(pos_obj, "d", n, "pos"))
         return nullptr;
@@ -348,17 +352,10 @@ PyObject* read_lane_indices(PyObject*, PyObject* args) {
         return nullptr;
     }
     if (!check_ids(ids)) return nullptr;
-    const Py_ssize_t all = PySequence_Fast_GET_SIZE(ids);
     Buffer out_buf, rows_buf;
-    if (!rows_buf.get<long long>(rows_obj, "qlL", 0, "rows")) return nullptr;
-    const long long* rows = rows_buf.data<long long>();
-    const Py_ssize_t n = rows_buf.view.len / static_cast<Py_ssize_t>(sizeof(long long));
-    for (Py_ssize_t j = 0; j < n; ++j) {
-        if (rows[j] < 0 || rows[j] >= all) {
-            PyErr_Format(PyExc_IndexError, "rows[%zd] = %lld is not a row of ids", j, rows[j]);
-            return nullptr;
-        }
-    }
+    const long long* rows = nullptr;
+    Py_ssize_t n = 0;
+    if (!get_rows(rows_obj, PySequence_Fast_GET_SIZE(ids), rows_buf, rows, n)) return nullptr;
     if (!out_buf.get<long long>(out_obj, "qlL", n, "out")) return nullptr;
     long long* out = out_buf.data<long long>();
     if (!for_each_row(ids, n, [&](Py_ssize_t i, const std::string& id) {
